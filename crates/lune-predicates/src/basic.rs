@@ -1,6 +1,8 @@
 //! Orientation and in-circle, through `robust`, and the symbolically
 //! perturbed in-circle that makes the Delaunay triangulation unique.
 
+use crate::bounds::{certified_sign, INCIRCLE_ERRBOUND_A, ORIENT_ERRBOUND_A};
+use crate::errorfree::Proof;
 use crate::point::{lexicographic, Point};
 use core::cmp::Ordering;
 
@@ -74,9 +76,11 @@ fn coord(p: Point) -> robust::Coord<f64> {
 /// (twice the signed area): positive is [`Orientation::CounterClockwise`].
 ///
 /// # Exactness
-/// Exact for finite input inside the domain of [`crate::domain`] (Shewchuk's
-/// adaptive `orient2d`, through `robust`: a floating-point filter with the
-/// error bound `(3 + 16ε)ε`, then adaptive exact stages).
+/// Exact for finite input inside the domain of [`crate::domain`], in three
+/// stages: Shewchuk's floating-point filter (error bound `(3 + 16ε)ε` times
+/// `|detleft| + |detright|`); the error-free stage of [`crate::errorfree`]
+/// (exact ties on grids and integers); Shewchuk's adaptive `orient2d`,
+/// through `robust`.
 ///
 /// # Degenerate cases
 /// Any two equal points, or three points on a line: [`Orientation::Collinear`].
@@ -85,11 +89,52 @@ fn coord(p: Point) -> robust::Coord<f64> {
 /// J. R. Shewchuk, DCG 18(3):305–363, 1997.
 #[inline]
 pub fn orient2d(a: Point, b: Point, c: Point) -> Orientation {
-    match robust_sign(robust::orient2d(coord(a), coord(b), coord(c))) {
+    let (acx, bcy) = (a.x - c.x, b.y - c.y);
+    let (acy, bcx) = (a.y - c.y, b.x - c.x);
+    let detleft = acx * bcy;
+    let detright = acy * bcx;
+    let det = detleft - detright;
+    let sign = match certified_sign(det, detleft.abs() + detright.abs(), ORIENT_ERRBOUND_A) {
+        Some(sign) => sign,
+        None => orient2d_exact(a, b, c, [acx, bcy, acy, bcx], det),
+    };
+    match sign {
         Ordering::Greater => Orientation::CounterClockwise,
         Ordering::Less => Orientation::Clockwise,
         Ordering::Equal => Orientation::Collinear,
     }
+}
+
+/// The stages after the filter, out of line so that the filtered path stays small.
+#[inline(never)]
+fn orient2d_exact(a: Point, b: Point, c: Point, d: [f64; 4], det: f64) -> Ordering {
+    orient_error_free(a, b, c, d, det)
+        .unwrap_or_else(|| robust_sign(robust::orient2d(coord(a), coord(b), coord(c))))
+}
+
+/// The error-free stage of [`orient2d`], given the four differences
+/// `[a.x-c.x, b.y-c.y, a.y-c.y, b.x-c.x]` and `det` as the filter computed them.
+///
+/// Spans (see [`crate::errorfree`]): products `2d`, `det` one bit more.
+#[inline]
+fn orient_error_free(a: Point, b: Point, c: Point, d: [f64; 4], det: f64) -> Option<Ordering> {
+    let mut p = Proof::new();
+    p.diff_computed(a.x, c.x, d[0]);
+    p.diff_computed(b.y, c.y, d[1]);
+    p.diff_computed(a.y, c.y, d[2]);
+    p.diff_computed(b.x, c.x, d[3]);
+    let prod = p.leaves().mul(p.leaves());
+    p.node(prod);
+    p.node(prod.add(prod));
+    p.sign(det)
+}
+
+/// Error-free stage of [`orient2d`] alone (see [`crate::stages`]): the exact
+/// sign of the orientation determinant when its `f64` evaluation is proven
+/// free of rounding errors, else `None`.
+pub fn orient2d_error_free(a: Point, b: Point, c: Point) -> Option<Ordering> {
+    let d = [a.x - c.x, b.y - c.y, a.y - c.y, b.x - c.x];
+    orient_error_free(a, b, c, d, d[0] * d[1] - d[2] * d[3])
 }
 
 /// Where `d` lies relative to the circle through `a, b, c`, oriented by them.
@@ -105,8 +150,11 @@ pub fn orient2d(a: Point, b: Point, c: Point) -> Orientation {
 /// strictly inside their circle. A clockwise `a, b, c` flips the sign.
 ///
 /// # Exactness
-/// Exact inside the domain of [`crate::domain`] (Shewchuk's adaptive
-/// `incircle`, through `robust`; filter bound `(10 + 96ε)ε`).
+/// Exact inside the domain of [`crate::domain`], in three stages:
+/// Shewchuk's filter (bound `(10 + 96ε)ε` times the permanent); the
+/// error-free stage of [`crate::errorfree`], which resolves exact ties on
+/// grids and integer input in a few integer operations; Shewchuk's adaptive
+/// `incircle`, through `robust`.
 ///
 /// # Degenerate cases
 /// Cocircular points give [`CircleSide::On`]; so do collinear `a, b, c` with
@@ -117,11 +165,101 @@ pub fn orient2d(a: Point, b: Point, c: Point) -> Orientation {
 /// J. R. Shewchuk, DCG 18(3):305–363, 1997.
 #[inline]
 pub fn in_circle(a: Point, b: Point, c: Point, d: Point) -> CircleSide {
-    match robust_sign(robust::incircle(coord(a), coord(b), coord(c), coord(d))) {
+    let (diffs, det, permanent) = in_circle_eval(a, b, c, d);
+    let sign = match certified_sign(det, permanent, INCIRCLE_ERRBOUND_A) {
+        Some(sign) => sign,
+        None => in_circle_exact(a, b, c, d, diffs, det),
+    };
+    match sign {
         Ordering::Greater => CircleSide::Inside,
         Ordering::Less => CircleSide::Outside,
         Ordering::Equal => CircleSide::On,
     }
+}
+
+/// The `f64` evaluation of the in-circle determinant, exactly as `robust`
+/// (and `predicates.c`) performs it: the six differences
+/// `[adx, bdx, cdx, ady, bdy, cdy]`, `det` and its permanent.
+#[inline]
+fn in_circle_eval(a: Point, b: Point, c: Point, d: Point) -> ([f64; 6], f64, f64) {
+    let (adx, bdx, cdx) = (a.x - d.x, b.x - d.x, c.x - d.x);
+    let (ady, bdy, cdy) = (a.y - d.y, b.y - d.y, c.y - d.y);
+
+    let bdxcdy = bdx * cdy;
+    let cdxbdy = cdx * bdy;
+    let alift = adx * adx + ady * ady;
+
+    let cdxady = cdx * ady;
+    let adxcdy = adx * cdy;
+    let blift = bdx * bdx + bdy * bdy;
+
+    let adxbdy = adx * bdy;
+    let bdxady = bdx * ady;
+    let clift = cdx * cdx + cdy * cdy;
+
+    let det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
+    let permanent = (bdxcdy.abs() + cdxbdy.abs()) * alift
+        + (cdxady.abs() + adxcdy.abs()) * blift
+        + (adxbdy.abs() + bdxady.abs()) * clift;
+    ([adx, bdx, cdx, ady, bdy, cdy], det, permanent)
+}
+
+/// The stages after the filter, out of line so that the filtered path stays small.
+#[inline(never)]
+fn in_circle_exact(a: Point, b: Point, c: Point, d: Point, diffs: [f64; 6], det: f64) -> Ordering {
+    in_circle_error_free_from(a, b, c, d, diffs, det)
+        .unwrap_or_else(|| robust_sign(robust::incircle(coord(a), coord(b), coord(c), coord(d))))
+}
+
+/// The error-free stage of [`in_circle`] on the filter's differences and `det`.
+///
+/// Spans over the common span `D` of the six differences: the products and
+/// squares `D²`, the lifts and the 2×2 minors one bit more, their products,
+/// then two sums. With `D = [g, h)` the last node is `[4g, 4h + 4)`: the test
+/// is `h - g ≤ 12` (and no underflow or overflow).
+#[inline]
+fn in_circle_error_free_from(
+    a: Point,
+    b: Point,
+    c: Point,
+    d: Point,
+    diffs: [f64; 6],
+    det: f64,
+) -> Option<Ordering> {
+    let mut p = Proof::new();
+    p.diff_computed(a.x, d.x, diffs[0]);
+    p.diff_computed(b.x, d.x, diffs[1]);
+    p.diff_computed(c.x, d.x, diffs[2]);
+    p.diff_computed(a.y, d.y, diffs[3]);
+    p.diff_computed(b.y, d.y, diffs[4]);
+    p.diff_computed(c.y, d.y, diffs[5]);
+    let prod = p.leaves().mul(p.leaves());
+    let lift = prod.add(prod); // also the span of each minor
+    let term = lift.mul(lift);
+    let two = term.add(term);
+    p.node(prod);
+    p.node(lift);
+    p.node(term);
+    p.node(two);
+    p.node(two.add(term));
+    p.sign(det)
+}
+
+/// Filter stage of [`in_circle`] alone (see [`crate::stages`]): the sign of
+/// the in-circle determinant when Shewchuk's bound `(10 + 96ε)ε` certifies
+/// its `f64` evaluation, else `None`.
+pub fn in_circle_filter(a: Point, b: Point, c: Point, d: Point) -> Option<Ordering> {
+    let (_, det, permanent) = in_circle_eval(a, b, c, d);
+    certified_sign(det, permanent, INCIRCLE_ERRBOUND_A)
+}
+
+/// Error-free stage of [`in_circle`] alone (see [`crate::stages`]): the exact
+/// sign of the in-circle determinant when its `f64` evaluation is proven free
+/// of rounding errors, else `None`. Independent of the filter: it also
+/// answers clear cases that the filter would certify.
+pub fn in_circle_error_free(a: Point, b: Point, c: Point, d: Point) -> Option<Ordering> {
+    let (diffs, det, _) = in_circle_eval(a, b, c, d);
+    in_circle_error_free_from(a, b, c, d, diffs, det)
 }
 
 /// [`in_circle`] with a symbolic perturbation that breaks every cocircular tie.

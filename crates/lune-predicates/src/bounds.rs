@@ -53,6 +53,17 @@ pub(crate) const BETA_CIRCLE_ERRBOUND: f64 = bound(13);
 /// exact, times `|pq|²` 9+4+1 = 14. `(14 + 448ε)ε`.
 pub(crate) const CIRCUMRADIUS_ERRBOUND: f64 = bound(14);
 
+/// Shewchuk's `ccwerrboundA = (3 + 16ε)ε` for `orient2d`, times
+/// `|detleft| + |detright|` (DCG 18(3), 1997, §4.3; `predicates.c`). Our
+/// own filter in front of the error-free stage; `robust` (the fallback)
+/// runs its own filter again, a few flops on the rare calls that get there.
+pub(crate) const ORIENT_ERRBOUND_A: f64 = (3.0 + 16.0 * EPSILON) * EPSILON;
+
+/// Shewchuk's `iccerrboundA = (10 + 96ε)ε` for `incircle`, times the
+/// permanent (DCG 18(3), 1997, §4.5; `predicates.c`), the bound `robust`
+/// uses too.
+pub(crate) const INCIRCLE_ERRBOUND_A: f64 = (10.0 + 96.0 * EPSILON) * EPSILON;
+
 /// The filter: the sign of `det` when `|det|` exceeds `errbound · permanent`, else `None`.
 #[inline]
 pub(crate) fn certified_sign(

@@ -47,6 +47,7 @@ mod circumradius;
 mod disk;
 mod distance;
 pub mod domain;
+mod errorfree;
 mod expansion;
 mod point;
 pub mod stages;

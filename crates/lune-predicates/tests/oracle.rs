@@ -192,6 +192,14 @@ fn check_stages(
     Ok(())
 }
 
+/// A stage that may decline (the error-free stage, a filter): when it answers, it is right.
+fn check_error_free(stage: Option<Ordering>, want: Ordering) -> Result<(), TestCaseError> {
+    if let Some(s) = stage {
+        prop_assert_eq!(s, want, "a stage that may decline (filter or error-free)");
+    }
+    Ok(())
+}
+
 fn in_domain(pts: &[P], degree: u32) -> bool {
     let v: Vec<Point> = pts.iter().map(|&p| pt(p)).collect();
     domain::in_domain(&v, degree)
@@ -399,6 +407,7 @@ proptest! {
             Orientation::Collinear => Ordering::Equal,
         };
         prop_assert_eq!(got, want);
+        check_error_free(stages::orient2d_error_free(pt(v[0]), pt(v[1]), pt(v[2])), want)?;
     }
 
     #[test]
@@ -411,6 +420,9 @@ proptest! {
             CircleSide::On => Ordering::Equal,
         };
         prop_assert_eq!(got, want);
+        let (a, b, c, d) = (pt(v[0]), pt(v[1]), pt(v[2]), pt(v[3]));
+        check_error_free(stages::in_circle_filter(a, b, c, d), want)?;
+        check_error_free(stages::in_circle_error_free(a, b, c, d), want)?;
     }
 
     #[test]

@@ -1,0 +1,200 @@
+//! The error-free stage (`lune_predicates::stages::*_error_free`): it answers
+//! on the exact ties of grids (counted), it is right whenever it answers
+//! (exact-rational oracle), and it declines when a rounding error is possible.
+//!
+//! The property tests over random, near-degenerate and scaled inputs are in
+//! `tests/oracle.rs` (every `*_error_free` stage is checked there too); this
+//! file enumerates grids exhaustively and pins the cases where the stage
+//! must decline.
+
+use core::cmp::Ordering;
+use lune_oracle::predicates as oracle;
+use lune_predicates::{stages, Point};
+
+/// `2^e` exactly (normal range).
+fn pow2(e: i32) -> f64 {
+    f64::from_bits(((e + 1023) as u64) << 52)
+}
+
+/// The points `(ox + i·s, oy + j·s)`, `0 ≤ i, j < k`, with `s = 2^e`.
+fn grid(k: i64, e: i32, ox: f64, oy: f64) -> Vec<[f64; 2]> {
+    let s = pow2(e);
+    let mut v = Vec::new();
+    for j in 0..k {
+        for i in 0..k {
+            v.push([ox + i as f64 * s, oy + j as f64 * s]);
+        }
+    }
+    v
+}
+
+fn pt(p: [f64; 2]) -> Point {
+    Point::new(p[0], p[1])
+}
+
+/// Counts over every ordered 4-tuple with distinct indices `a < b < c`, any `d`.
+struct Tally {
+    ties: usize,
+    ties_answered: usize,
+    filter_misses: usize,
+    misses_answered: usize,
+}
+
+fn in_circle_tally(pts: &[[f64; 2]]) -> Tally {
+    let mut t = Tally {
+        ties: 0,
+        ties_answered: 0,
+        filter_misses: 0,
+        misses_answered: 0,
+    };
+    let n = pts.len();
+    for a in 0..n {
+        for b in a + 1..n {
+            for c in b + 1..n {
+                for d in 0..n {
+                    let (pa, pb, pc, pd) = (pts[a], pts[b], pts[c], pts[d]);
+                    let want = oracle::in_circle(pa, pb, pc, pd);
+                    let ef = stages::in_circle_error_free(pt(pa), pt(pb), pt(pc), pt(pd));
+                    if let Some(s) = ef {
+                        assert_eq!(s, want, "{pa:?} {pb:?} {pc:?} {pd:?}");
+                    }
+                    if want == Ordering::Equal {
+                        t.ties += 1;
+                        t.ties_answered += ef.is_some() as usize;
+                    }
+                    if stages::in_circle_filter(pt(pa), pt(pb), pt(pc), pt(pd)).is_none() {
+                        t.filter_misses += 1;
+                        t.misses_answered += ef.is_some() as usize;
+                    }
+                }
+            }
+        }
+    }
+    t
+}
+
+#[test]
+fn in_circle_answers_every_tie_of_integer_grids() {
+    // A 4×4 grid at unit scale, far from the origin, and scaled by 2^±200.
+    for (e, ox, oy) in [
+        (0, 0.0, 0.0),
+        (0, 1e6, -3e6),
+        (200, 0.0, pow2(210)),
+        (-200, pow2(-180), 0.0),
+    ] {
+        let t = in_circle_tally(&grid(4, e, ox, oy));
+        assert!(t.ties > 1000, "a 4×4 grid has many cocircular quadruples");
+        assert_eq!(
+            t.ties_answered, t.ties,
+            "scale 2^{e}: every exact tie answered"
+        );
+        assert_eq!(
+            t.misses_answered, t.filter_misses,
+            "scale 2^{e}: every filter failure answered"
+        );
+    }
+}
+
+#[test]
+fn in_circle_declines_when_differences_round() {
+    // Offsets 0.1 + i: the differences are exact (Sterbenz) but have long
+    // significands, so the products may round. The stage must decline on
+    // some of these, and be right on the rest.
+    let pts = grid(3, 0, 0.1, 0.3);
+    let mut declined = 0;
+    for a in 0..pts.len() {
+        for b in a + 1..pts.len() {
+            for c in b + 1..pts.len() {
+                for d in 0..pts.len() {
+                    let (pa, pb, pc, pd) = (pts[a], pts[b], pts[c], pts[d]);
+                    match stages::in_circle_error_free(pt(pa), pt(pb), pt(pc), pt(pd)) {
+                        Some(s) => assert_eq!(s, oracle::in_circle(pa, pb, pc, pd)),
+                        None => declined += 1,
+                    }
+                }
+            }
+        }
+    }
+    assert!(declined > 0);
+}
+
+#[test]
+fn in_circle_declines_on_an_inexact_difference() {
+    // 1 - 2^60 is not an f64: the tail of the difference is non-zero.
+    let (a, b, c) = (
+        Point::new(0.0, 0.0),
+        Point::new(1.0, 0.0),
+        Point::new(0.0, 1.0),
+    );
+    assert_eq!(
+        stages::in_circle_error_free(a, b, c, Point::new(pow2(60), 0.5)),
+        None
+    );
+    assert_eq!(
+        stages::orient2d_error_free(a, b, Point::new(pow2(60), 0.5)),
+        None
+    );
+}
+
+#[test]
+fn in_circle_declines_when_the_span_exceeds_53_bits() {
+    // Integer points on the circle x² + y² = 5²·2^26: the determinant's
+    // terms need about 4·14 > 53 bits, so no float evaluation is certified.
+    let r = pow2(13);
+    let (a, b, c, d) = (
+        Point::new(3.0 * r, 4.0 * r),
+        Point::new(-4.0 * r, 3.0 * r),
+        Point::new(-5.0 * r, 0.0),
+        Point::new(0.0, -5.0 * r + 1.0),
+    );
+    assert_eq!(stages::in_circle_error_free(a, b, c, d), None);
+    // The same shape at a power-of-two scale (no +1) is a tie, and answered.
+    let d = Point::new(0.0, -5.0 * r);
+    assert_eq!(
+        stages::in_circle_error_free(a, b, c, d),
+        Some(Ordering::Equal)
+    );
+}
+
+#[test]
+fn in_circle_declines_below_the_subnormal_range() {
+    // Unit-grid ties scaled by 2^-300: the degree-4 terms would be multiples
+    // of 2^-1200, below the smallest subnormal.
+    let s = pow2(-300);
+    let (a, b, c, d) = (
+        Point::new(0.0, 0.0),
+        Point::new(s, 0.0),
+        Point::new(s, s),
+        Point::new(0.0, s),
+    );
+    assert_eq!(stages::in_circle_error_free(a, b, c, d), None);
+    let s = pow2(-260);
+    let (b, c, d) = (Point::new(s, 0.0), Point::new(s, s), Point::new(0.0, s));
+    assert_eq!(
+        stages::in_circle_error_free(a, b, c, d),
+        Some(Ordering::Equal)
+    );
+}
+
+#[test]
+fn orient2d_answers_every_collinear_triple_of_a_grid() {
+    let pts = grid(5, -3, 17.0, 0.5);
+    let (mut ties, mut answered) = (0, 0);
+    for a in 0..pts.len() {
+        for b in 0..pts.len() {
+            for c in 0..pts.len() {
+                let want = oracle::orient2d(pts[a], pts[b], pts[c]);
+                let ef = stages::orient2d_error_free(pt(pts[a]), pt(pts[b]), pt(pts[c]));
+                if let Some(s) = ef {
+                    assert_eq!(s, want);
+                }
+                if want == Ordering::Equal {
+                    ties += 1;
+                    answered += ef.is_some() as usize;
+                }
+            }
+        }
+    }
+    assert!(ties > 1000);
+    assert_eq!(answered, ties);
+}
