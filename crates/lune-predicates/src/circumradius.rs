@@ -3,6 +3,7 @@
 use crate::basic::{orient2d, Orientation};
 use crate::bounds::{certified_sign, CIRCUMRADIUS_ERRBOUND};
 use crate::distance::dist2_exact;
+use crate::errorfree::{Proof, Span};
 use crate::expansion::Expansion;
 use crate::point::Point;
 use core::cmp::Ordering;
@@ -24,6 +25,46 @@ pub fn circumradius_filter(a: Point, b: Point, c: Point, p: Point, q: Point) -> 
     let rhs = (4.0 * (o * o)) * lpq;
     let permanent = lhs + (4.0 * (o_perm * o_perm)) * lpq;
     certified_sign(lhs - rhs, permanent, CIRCUMRADIUS_ERRBOUND)
+}
+
+/// Error-free stage of [`circumradius_filter`]'s polynomial (see
+/// [`crate::errorfree`]), evaluated as the filter does. Twelve differences
+/// of common span `D`: the lengths `D²` plus one bit, their triple product
+/// degree 6; `O` likewise, `4·O²·|pq|²` degree 6; the test reads roughly
+/// `h - g ≤ 7` for `D = [g, h)`.
+#[inline]
+pub fn circumradius_error_free(
+    a: Point,
+    b: Point,
+    c: Point,
+    p: Point,
+    q: Point,
+) -> Option<Ordering> {
+    let mut pr = Proof::new();
+    let mut sq = |u: Point, v: Point| {
+        let (dx, dy) = (pr.diff(u.x, v.x), pr.diff(u.y, v.y));
+        dx * dx + dy * dy
+    };
+    let lhs = (sq(a, b) * sq(b, c)) * sq(c, a);
+    let lpq = sq(p, q);
+    let t1 = pr.diff(a.x, c.x) * pr.diff(b.y, c.y);
+    let t2 = pr.diff(a.y, c.y) * pr.diff(b.x, c.x);
+    let o = t1 - t2;
+    let det = lhs - (4.0 * (o * o)) * lpq;
+    let prod = pr.leaves().mul(pr.leaves());
+    let pair = prod.add(prod);
+    let quartic = pair.mul(pair);
+    let sextic = quartic.mul(pair);
+    let rhs = Span::of(4.0).mul(quartic).mul(pair);
+    for s in [prod, pair, quartic, sextic, rhs, sextic.add(rhs)] {
+        pr.node(s);
+    }
+    pr.sign(det)
+}
+
+#[inline(never)]
+fn circumradius_after_filter(a: Point, b: Point, c: Point, p: Point, q: Point) -> Ordering {
+    circumradius_error_free(a, b, c, p, q).unwrap_or_else(|| circumradius_exact(a, b, c, p, q))
 }
 
 /// Exact stage of [`circumradius_filter`]'s polynomial.
@@ -85,7 +126,7 @@ pub fn compare_circumradius(a: Point, b: Point, c: Point, p: Point, q: Point) ->
     if orient2d(a, b, c) == Orientation::Collinear {
         return Ordering::Greater;
     }
-    circumradius_filter(a, b, c, p, q).unwrap_or_else(|| circumradius_exact(a, b, c, p, q))
+    circumradius_filter(a, b, c, p, q).unwrap_or_else(|| circumradius_after_filter(a, b, c, p, q))
 }
 
 #[cfg(test)]

@@ -2,8 +2,9 @@
 //! `beta_lune_side` and `beta_circle_side` (beta-skeletons), and `angle_sign`.
 
 use crate::bounds::{certified_sign, BETA_CIRCLE_ERRBOUND, BETA_LUNE_ERRBOUND, DOT_ERRBOUND};
-use crate::distance::{compare_distance, dist2_exact};
-use crate::expansion::Expansion;
+use crate::distance::{compare_distance, dist2_exact, dist2_stack};
+use crate::errorfree::{Proof, Span};
+use crate::expansion::{Expansion, Stack};
 use crate::point::Point;
 use core::cmp::Ordering;
 
@@ -52,21 +53,46 @@ pub fn dot_filter(o: Point, a: Point, b: Point) -> Option<Ordering> {
     certified_sign(t1 + t2, t1.abs() + t2.abs(), DOT_ERRBOUND)
 }
 
-/// The exact dot product `(a-o)·(b-o)` as an expansion.
-fn dot_expansion(o: Point, a: Point, b: Point) -> Expansion {
-    let x = Expansion::diff(a.x, o.x).mul(&Expansion::diff(b.x, o.x));
-    let y = Expansion::diff(a.y, o.y).mul(&Expansion::diff(b.y, o.y));
+/// Error-free stage of the dot-product sign (see [`crate::errorfree`]):
+/// four differences, two products, one sum.
+#[inline]
+pub fn dot_error_free(o: Point, a: Point, b: Point) -> Option<Ordering> {
+    let mut p = Proof::new();
+    let (ax, bx) = (p.diff(a.x, o.x), p.diff(b.x, o.x));
+    let (ay, by) = (p.diff(a.y, o.y), p.diff(b.y, o.y));
+    let det = ax * bx + ay * by;
+    let prod = p.leaves().mul(p.leaves());
+    p.node(prod);
+    p.node(prod.add(prod));
+    p.sign(det)
+}
+
+/// The exact dot product `(a-o)·(b-o)` on the stack (at most 16 components).
+#[inline]
+fn dot_stack(o: Point, a: Point, b: Point) -> Stack<16> {
+    let x: Stack<8> = Stack::<2>::diff(a.x, o.x).mul(&Stack::<2>::diff(b.x, o.x));
+    let y: Stack<8> = Stack::<2>::diff(a.y, o.y).mul(&Stack::<2>::diff(b.y, o.y));
     x.add(&y)
 }
 
-/// Exact stage of the dot-product sign `sign((a-o)·(b-o))`.
+/// The exact dot product `(a-o)·(b-o)` as a (heap) expansion.
+fn dot_expansion(o: Point, a: Point, b: Point) -> Expansion {
+    Expansion::from_stack(&dot_stack(o, a, b))
+}
+
+/// Exact stage of the dot-product sign `sign((a-o)·(b-o))`, on the stack.
 pub fn dot_exact(o: Point, a: Point, b: Point) -> Ordering {
-    dot_expansion(o, a, b).sign()
+    dot_stack(o, a, b).sign()
+}
+
+#[inline(never)]
+fn dot_after_filter(o: Point, a: Point, b: Point) -> Ordering {
+    dot_error_free(o, a, b).unwrap_or_else(|| dot_exact(o, a, b))
 }
 
 #[inline]
 fn dot_sign(o: Point, a: Point, b: Point) -> Ordering {
-    dot_filter(o, a, b).unwrap_or_else(|| dot_exact(o, a, b))
+    dot_filter(o, a, b).unwrap_or_else(|| dot_after_filter(o, a, b))
 }
 
 /// Whether the angle `a p b` is acute, right or obtuse.
@@ -192,16 +218,43 @@ pub fn beta_lune_filter(p: Point, q: Point, r: Point, beta: f64) -> Option<Order
     certified_sign(det, permanent, BETA_LUNE_ERRBOUND)
 }
 
-/// Exact stage of one beta-lune disk: the sign of `|r-p|² - β (r-p)·(q-p)`.
+/// Error-free stage of one beta-lune disk (see [`crate::errorfree`]): the
+/// four differences share a span `D`, `β` has its own; the dot product and
+/// `|r-p|²` are `D²` plus one bit, `β·dot` adds `β`'s span, the difference one bit.
+#[inline]
+pub fn beta_lune_error_free(p: Point, q: Point, r: Point, beta: f64) -> Option<Ordering> {
+    let mut pr = Proof::new();
+    let (wx, wy) = (pr.diff(r.x, p.x), pr.diff(r.y, p.y));
+    let (vx, vy) = (pr.diff(q.x, p.x), pr.diff(q.y, p.y));
+    let n = wx * wx + wy * wy;
+    let det = n - beta * (wx * vx + wy * vy);
+    let prod = pr.leaves().mul(pr.leaves());
+    let pair = prod.add(prod);
+    let scaled = Span::of(beta).mul(pair);
+    pr.node(prod);
+    pr.node(pair);
+    pr.node(scaled);
+    pr.node(pair.add(scaled));
+    pr.sign(det)
+}
+
+/// Exact stage of one beta-lune disk: the sign of `|r-p|² - β (r-p)·(q-p)`,
+/// on the stack (16 + 2·16 = 48 components at most).
 pub fn beta_lune_exact(p: Point, q: Point, r: Point, beta: f64) -> Ordering {
-    let w2 = dist2_exact(r, p);
-    let dot = dot_expansion(p, r, q);
-    w2.sub(&dot.scale(beta)).sign()
+    let w2 = dist2_stack(r, p);
+    let scaled: Stack<32> = dot_stack(p, r, q).scale(beta);
+    let det: Stack<48> = w2.sub(&scaled);
+    det.sign()
+}
+
+#[inline(never)]
+fn beta_lune_after_filter(p: Point, q: Point, r: Point, beta: f64) -> Ordering {
+    beta_lune_error_free(p, q, r, beta).unwrap_or_else(|| beta_lune_exact(p, q, r, beta))
 }
 
 #[inline]
 fn beta_disk_sign(p: Point, q: Point, r: Point, beta: f64) -> Ordering {
-    beta_lune_filter(p, q, r, beta).unwrap_or_else(|| beta_lune_exact(p, q, r, beta))
+    beta_lune_filter(p, q, r, beta).unwrap_or_else(|| beta_lune_after_filter(p, q, r, beta))
 }
 
 /// Where `r` lies relative to the open lune-based beta region of `pq`, `β ≥ 1`.
@@ -274,6 +327,38 @@ pub fn beta_circle_filter(p: Point, q: Point, r: Point, beta: f64) -> Option<Ord
     certified_sign(det, permanent, BETA_CIRCLE_ERRBOUND)
 }
 
+/// Error-free stage of [`beta_circle_filter`]'s polynomial (see
+/// [`crate::errorfree`]), evaluated as the filter does: `β - 1` and `β + 1`
+/// must be exact (zero `two_sum` tails), then the spans of `β²D²` and
+/// `(β-1)(β+1)|p-r|²|q-r|²` (degree 4 in `D`) must fit.
+#[inline]
+pub fn beta_circle_error_free(p: Point, q: Point, r: Point, beta: f64) -> Option<Ordering> {
+    let mut pr = Proof::new();
+    let (ax, ay) = (pr.diff(p.x, r.x), pr.diff(p.y, r.y));
+    let (bx, by) = (pr.diff(q.x, r.x), pr.diff(q.y, r.y));
+    let (bm, bp) = (beta - 1.0, beta + 1.0);
+    pr.exact_sum(beta, -1.0, bm);
+    pr.exact_sum(beta, 1.0, bp);
+    let d = ax * bx + ay * by;
+    let nn = (ax * ax + ay * ay) * (bx * bx + by * by);
+    let det = (beta * beta) * (d * d) - (bm * bp) * nn;
+    let prod = pr.leaves().mul(pr.leaves());
+    let pair = prod.add(prod);
+    let quartic = pair.mul(pair);
+    let b2 = Span::of(beta).mul(Span::of(beta));
+    let a = Span::of(bm).mul(Span::of(bp));
+    let (lhs, rhs) = (b2.mul(quartic), a.mul(quartic));
+    for s in [prod, pair, quartic, b2, a, lhs, rhs, lhs.add(rhs)] {
+        pr.node(s);
+    }
+    pr.sign(det)
+}
+
+#[inline(never)]
+fn beta_circle_after_filter(p: Point, q: Point, r: Point, beta: f64) -> Ordering {
+    beta_circle_error_free(p, q, r, beta).unwrap_or_else(|| beta_circle_exact(p, q, r, beta))
+}
+
 /// Exact stage of [`beta_circle_filter`]'s polynomial.
 pub fn beta_circle_exact(p: Point, q: Point, r: Point, beta: f64) -> Ordering {
     let d = dot_expansion(r, p, q);
@@ -332,7 +417,8 @@ pub fn beta_circle_side(p: Point, q: Point, r: Point, beta: f64) -> DiskSide {
     if dot_sign(r, p, q) == Ordering::Less {
         return DiskSide::Inside;
     }
-    let s = beta_circle_filter(p, q, r, beta).unwrap_or_else(|| beta_circle_exact(p, q, r, beta));
+    let s = beta_circle_filter(p, q, r, beta)
+        .unwrap_or_else(|| beta_circle_after_filter(p, q, r, beta));
     DiskSide::from_sign(s)
 }
 

@@ -1,15 +1,42 @@
 //! Distance comparisons: `compare_distance`, `compare_lengths`, `compare_distance_to`.
 
 use crate::bounds::{certified_sign, DIST2_ERRBOUND};
-use crate::expansion::Expansion;
+use crate::errorfree::Proof;
+use crate::expansion::{Expansion, Stack};
 use crate::point::Point;
 use core::cmp::Ordering;
 
-/// The exact squared distance `|a - b|²` as an expansion.
+/// The exact squared distance `|a - b|²` on the stack: each difference has
+/// two components, its square at most 8, the sum at most 16.
+#[inline]
+pub(crate) fn dist2_stack(a: Point, b: Point) -> Stack<16> {
+    let x: Stack<8> = Stack::<2>::diff(a.x, b.x).square();
+    let y: Stack<8> = Stack::<2>::diff(a.y, b.y).square();
+    x.add(&y)
+}
+
+/// The exact squared distance `|a - b|²` as a (heap) expansion, for the
+/// degree-4 and -6 predicates.
 pub(crate) fn dist2_exact(a: Point, b: Point) -> Expansion {
-    Expansion::diff(a.x, b.x)
-        .square()
-        .add(&Expansion::diff(a.y, b.y).square())
+    Expansion::from_stack(&dist2_stack(a, b))
+}
+
+/// Error-free stage of [`compare_lengths`] (see [`crate::errorfree`]): the
+/// sign of `|a-b|² - |c-d|²` when its `f64` evaluation is proven exact, else
+/// `None`. Four differences of common span `D`: squares `D²`, the two
+/// lengths one bit more, their difference one more.
+#[inline]
+pub fn lengths_error_free(a: Point, b: Point, c: Point, d: Point) -> Option<Ordering> {
+    let mut p = Proof::new();
+    let (x1, y1) = (p.diff(a.x, b.x), p.diff(a.y, b.y));
+    let (x2, y2) = (p.diff(c.x, d.x), p.diff(c.y, d.y));
+    let det = (x1 * x1 + y1 * y1) - (x2 * x2 + y2 * y2);
+    let sq = p.leaves().mul(p.leaves());
+    let len = sq.add(sq);
+    p.node(sq);
+    p.node(len);
+    p.node(len.add(len));
+    p.sign(det)
 }
 
 /// Filter stage of [`compare_lengths`]: the sign of `|a-b|² - |c-d|²` when the
@@ -23,9 +50,17 @@ pub fn lengths_filter(a: Point, b: Point, c: Point, d: Point) -> Option<Ordering
     certified_sign(l1 - l2, l1 + l2, DIST2_ERRBOUND)
 }
 
-/// Exact stage of [`compare_lengths`]: the sign of `|a-b|² - |c-d|²` in expansion arithmetic.
+/// Exact stage of [`compare_lengths`]: the sign of `|a-b|² - |c-d|²` in
+/// expansion arithmetic, on the stack (at most 32 components), no allocation.
 pub fn lengths_exact(a: Point, b: Point, c: Point, d: Point) -> Ordering {
-    dist2_exact(a, b).sub(&dist2_exact(c, d)).sign()
+    let diff: Stack<32> = dist2_stack(a, b).sub(&dist2_stack(c, d));
+    diff.sign()
+}
+
+/// The stages after the filter, out of line so that the filtered path stays small.
+#[inline(never)]
+fn lengths_after_filter(a: Point, b: Point, c: Point, d: Point) -> Ordering {
+    lengths_error_free(a, b, c, d).unwrap_or_else(|| lengths_exact(a, b, c, d))
 }
 
 /// Compares the lengths of the segments `ab` and `cd`.
@@ -64,7 +99,7 @@ pub fn lengths_exact(a: Point, b: Point, c: Point, d: Point) -> Ordering {
 /// ```
 #[inline]
 pub fn compare_lengths(a: Point, b: Point, c: Point, d: Point) -> Ordering {
-    lengths_filter(a, b, c, d).unwrap_or_else(|| lengths_exact(a, b, c, d))
+    lengths_filter(a, b, c, d).unwrap_or_else(|| lengths_after_filter(a, b, c, d))
 }
 
 /// Which of `q` and `r` is closer to `p`.
@@ -108,9 +143,31 @@ pub fn distance_to_filter(c: Point, r: f64, x: Point) -> Option<Ordering> {
     certified_sign(l - r2, l + r2, DIST2_ERRBOUND)
 }
 
-/// Exact stage of [`compare_distance_to`].
+/// Error-free stage of [`compare_distance_to`] (see [`crate::errorfree`]):
+/// leaves the two differences and `r` itself.
+#[inline]
+pub fn distance_to_error_free(c: Point, r: f64, x: Point) -> Option<Ordering> {
+    let mut p = Proof::new();
+    let (dx, dy) = (p.diff(x.x, c.x), p.diff(x.y, c.y));
+    let r = p.value(r);
+    let det = (dx * dx + dy * dy) - r * r;
+    let sq = p.leaves().mul(p.leaves());
+    let len = sq.add(sq);
+    p.node(sq);
+    p.node(len);
+    p.node(len.add(sq));
+    p.sign(det)
+}
+
+/// Exact stage of [`compare_distance_to`], on the stack (at most 18 components).
 pub fn distance_to_exact(c: Point, r: f64, x: Point) -> Ordering {
-    dist2_exact(x, c).sub(&Expansion::product(r, r)).sign()
+    let diff: Stack<18> = dist2_stack(x, c).sub(&Stack::<2>::product(r, r));
+    diff.sign()
+}
+
+#[inline(never)]
+fn distance_to_after_filter(c: Point, r: f64, x: Point) -> Ordering {
+    distance_to_error_free(c, r, x).unwrap_or_else(|| distance_to_exact(c, r, x))
 }
 
 /// Where `x` lies relative to the circle with centre `c` and radius `r`.
@@ -150,7 +207,7 @@ pub fn distance_to_exact(c: Point, r: f64, x: Point) -> Ordering {
 /// ```
 #[inline]
 pub fn compare_distance_to(c: Point, r: f64, x: Point) -> Ordering {
-    distance_to_filter(c, r, x).unwrap_or_else(|| distance_to_exact(c, r, x))
+    distance_to_filter(c, r, x).unwrap_or_else(|| distance_to_after_filter(c, r, x))
 }
 
 #[cfg(test)]

@@ -106,6 +106,216 @@ pub(crate) fn two_product_dekker(a: f64, b: f64) -> (f64, f64) {
     (x, a_lo * b_lo - err3)
 }
 
+/// Fast-Expansion-Sum with zero elimination (Shewchuk Theorem 13, and
+/// `fast_expansion_sum_zeroelim` of `predicates.c`): writes the exact sum
+/// `e + f` into `h` (which must hold `e.len() + f.len()` components) and
+/// returns its length. The components are merged by magnitude on the fly
+/// (Shewchuk's test `(f > e) == (f > -e)` is `|f| > |e|` without the
+/// absolute values), then summed in one pass of [`two_sum`]; the inputs must
+/// be strongly nonoverlapping, which every routine here produces.
+fn sum_into(e: &[f64], f: &[f64], h: &mut [f64]) -> usize {
+    if e.is_empty() || f.is_empty() {
+        let g = if e.is_empty() { f } else { e };
+        h[..g.len()].copy_from_slice(g);
+        return g.len();
+    }
+    let (mut i, mut j, mut n) = (0, 0, 0);
+    // The next component by increasing magnitude.
+    let next = |i: &mut usize, j: &mut usize| -> f64 {
+        if *j == f.len() || (*i < e.len() && (f[*j] > e[*i]) == (f[*j] > -e[*i])) {
+            *i += 1;
+            e[*i - 1]
+        } else {
+            *j += 1;
+            f[*j - 1]
+        }
+    };
+    let mut q = next(&mut i, &mut j);
+    let mut first = true;
+    while i < e.len() || j < f.len() {
+        let g = next(&mut i, &mut j);
+        // |g| ≥ |q| for the first pair only (merge order); afterwards two_sum.
+        let (sum, err) = if first {
+            first = false;
+            fast_two_sum(g, q)
+        } else {
+            two_sum(q, g)
+        };
+        if err != 0.0 {
+            h[n] = err;
+            n += 1;
+        }
+        q = sum;
+    }
+    if q != 0.0 {
+        h[n] = q;
+        n += 1;
+    }
+    n
+}
+
+/// Scale-Expansion with zero elimination (Shewchuk Theorem 19): writes the
+/// exact product `e · b` into `h` (room for `2 e.len()` components) and
+/// returns its length: `n` [`two_product`]s, `2n - 1` sums.
+fn scale_into(e: &[f64], b: f64, h: &mut [f64]) -> usize {
+    if e.is_empty() || b == 0.0 {
+        return 0;
+    }
+    let mut n = 0;
+    let (mut q, err) = two_product(e[0], b);
+    if err != 0.0 {
+        h[n] = err;
+        n += 1;
+    }
+    for &ei in &e[1..] {
+        let (p1, p0) = two_product(ei, b);
+        let (sum, err) = two_sum(q, p0);
+        if err != 0.0 {
+            h[n] = err;
+            n += 1;
+        }
+        let (qn, err) = fast_two_sum(p1, sum);
+        if err != 0.0 {
+            h[n] = err;
+            n += 1;
+        }
+        q = qn;
+    }
+    if q != 0.0 {
+        h[n] = q;
+        n += 1;
+    }
+    n
+}
+
+/// The sign of an expansion: the sign of its largest component.
+#[inline]
+fn sign_of(e: &[f64]) -> Ordering {
+    match e.last() {
+        None => Ordering::Equal,
+        Some(&c) if c > 0.0 => Ordering::Greater,
+        Some(_) => Ordering::Less,
+    }
+}
+
+/// An expansion of at most `N` components on the stack: the exact stage
+/// without allocation.
+///
+/// Every operation states its output capacity as a type and checks at
+/// compile time that it suffices (a sum of `N` and `M` components has at most
+/// `N + M`, a scale at most `2N`, a product at most `2NM`: Shewchuk Theorems
+/// 13 and 19), so a predicate of bounded degree has a bounded, checked size.
+/// Used for the degree-2 predicates, whose exact stages need at most 48
+/// components; the degree-4 and -6 ones stay with [`Expansion`], whose
+/// products compress.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Stack<const N: usize> {
+    c: [f64; N],
+    n: usize,
+}
+
+impl<const N: usize> Stack<N> {
+    /// `hi + lo` from an error-free transformation (`lo` the smaller part).
+    #[inline]
+    fn from_pair(hi: f64, lo: f64) -> Self {
+        const { assert!(N >= 2) };
+        let mut c = [0.0; N];
+        let mut n = 0;
+        if lo != 0.0 {
+            c[n] = lo;
+            n += 1;
+        }
+        if hi != 0.0 {
+            c[n] = hi;
+            n += 1;
+        }
+        Stack { c, n }
+    }
+
+    /// The exact difference `a - b`.
+    #[inline]
+    pub(crate) fn diff(a: f64, b: f64) -> Self {
+        let (x, y) = two_diff(a, b);
+        Stack::from_pair(x, y)
+    }
+
+    /// The exact product `a · b`.
+    #[inline]
+    pub(crate) fn product(a: f64, b: f64) -> Self {
+        let (x, y) = two_product(a, b);
+        Stack::from_pair(x, y)
+    }
+
+    /// The components, by increasing magnitude.
+    #[inline]
+    pub(crate) fn components(&self) -> &[f64] {
+        &self.c[..self.n]
+    }
+
+    /// The exact sum, into a capacity `K ≥ N + M`.
+    #[inline]
+    pub(crate) fn add<const M: usize, const K: usize>(&self, o: &Stack<M>) -> Stack<K> {
+        const { assert!(N + M <= K) };
+        let mut c = [0.0; K];
+        let n = sum_into(self.components(), o.components(), &mut c);
+        Stack { c, n }
+    }
+
+    /// The exact negation.
+    #[inline]
+    pub(crate) fn neg(&self) -> Self {
+        let mut r = *self;
+        for x in &mut r.c[..r.n] {
+            *x = -*x;
+        }
+        r
+    }
+
+    /// The exact difference, into a capacity `K ≥ N + M`.
+    #[inline]
+    pub(crate) fn sub<const M: usize, const K: usize>(&self, o: &Stack<M>) -> Stack<K> {
+        self.add(&o.neg())
+    }
+
+    /// The exact product with one `f64`, into a capacity `K ≥ 2N`.
+    #[inline]
+    pub(crate) fn scale<const K: usize>(&self, b: f64) -> Stack<K> {
+        const { assert!(2 * N <= K) };
+        let mut c = [0.0; K];
+        let n = scale_into(self.components(), b, &mut c);
+        Stack { c, n }
+    }
+
+    /// The exact product, into a capacity `K ≥ 2NM`: one scale per
+    /// component of `o`, summed.
+    #[inline]
+    pub(crate) fn mul<const M: usize, const K: usize>(&self, o: &Stack<M>) -> Stack<K> {
+        const { assert!(2 * N * M <= K) };
+        let mut acc = Stack::<K> { c: [0.0; K], n: 0 };
+        let mut term = [0.0; K];
+        let mut next = [0.0; K];
+        for &s in o.components() {
+            let t = scale_into(self.components(), s, &mut term);
+            let n = sum_into(acc.components(), &term[..t], &mut next);
+            acc.c[..n].copy_from_slice(&next[..n]);
+            acc.n = n;
+        }
+        acc
+    }
+
+    /// The exact square, into a capacity `K ≥ 2N²`.
+    #[inline]
+    pub(crate) fn square<const K: usize>(&self) -> Stack<K> {
+        self.mul(self)
+    }
+
+    /// The sign of the exact value.
+    #[inline]
+    pub(crate) fn sign(&self) -> Ordering {
+        sign_of(self.components())
+    }
+}
+
 /// An exact real number as a zero-eliminated, nonoverlapping expansion
 /// (components by increasing magnitude; empty means zero).
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -142,12 +352,6 @@ impl Expansion {
         Expansion::from_pair(x, y)
     }
 
-    /// The exact product `a · b`.
-    pub(crate) fn product(a: f64, b: f64) -> Self {
-        let (x, y) = two_product(a, b);
-        Expansion::from_pair(x, y)
-    }
-
     /// The components, by increasing magnitude.
     #[cfg(test)]
     pub(crate) fn components(&self) -> &[f64] {
@@ -172,50 +376,18 @@ impl Expansion {
         Expansion(h)
     }
 
-    /// The exact sum `self + other` (Shewchuk's Fast-Expansion-Sum with zero
-    /// elimination, Theorem 13: merge the components by magnitude, then one
-    /// pass of [`two_sum`]; needs round-to-nearest-even and strongly
-    /// nonoverlapping inputs, which every routine here produces).
+    /// The exact sum `self + other` ([`sum_into`]: Shewchuk's
+    /// Fast-Expansion-Sum with zero elimination, Theorem 13).
     pub(crate) fn add(&self, other: &Expansion) -> Self {
-        let (e, f) = (&self.0, &other.0);
-        if e.is_empty() {
-            return other.clone();
-        }
-        if f.is_empty() {
-            return self.clone();
-        }
-        // Merge by increasing magnitude (Shewchuk's test `(f > e) == (f > -e)`
-        // is `|f| > |e|` without the absolute values).
-        let mut g = Vec::with_capacity(e.len() + f.len());
-        let (mut i, mut j) = (0, 0);
-        while i < e.len() && j < f.len() {
-            if (f[j] > e[i]) == (f[j] > -e[i]) {
-                g.push(e[i]);
-                i += 1;
-            } else {
-                g.push(f[j]);
-                j += 1;
-            }
-        }
-        g.extend_from_slice(&e[i..]);
-        g.extend_from_slice(&f[j..]);
-
-        let mut h = Vec::with_capacity(g.len());
-        let (mut q, err) = fast_two_sum(g[1], g[0]);
-        if err != 0.0 {
-            h.push(err);
-        }
-        for &gi in &g[2..] {
-            let (sum, err) = two_sum(q, gi);
-            if err != 0.0 {
-                h.push(err);
-            }
-            q = sum;
-        }
-        if q != 0.0 {
-            h.push(q);
-        }
+        let mut h = vec![0.0; self.0.len() + other.0.len()];
+        let n = sum_into(&self.0, &other.0, &mut h);
+        h.truncate(n);
         Expansion(h)
+    }
+
+    /// The exact value of a stack expansion.
+    pub(crate) fn from_stack<const N: usize>(s: &Stack<N>) -> Self {
+        Expansion(s.components().to_vec())
     }
 
     /// The exact negation.
@@ -228,33 +400,12 @@ impl Expansion {
         self.add(&other.neg())
     }
 
-    /// The exact product `self · b` (Shewchuk's Scale-Expansion with zero
-    /// elimination, Theorem 19): `n` [`two_product`]s, `2n - 1` sums.
+    /// The exact product `self · b` ([`scale_into`]: Shewchuk's
+    /// Scale-Expansion with zero elimination, Theorem 19).
     pub(crate) fn scale(&self, b: f64) -> Self {
-        let e = &self.0;
-        if e.is_empty() || b == 0.0 {
-            return Expansion(Vec::new());
-        }
-        let mut h = Vec::with_capacity(2 * e.len());
-        let (mut q, err) = two_product(e[0], b);
-        if err != 0.0 {
-            h.push(err);
-        }
-        for &ei in &e[1..] {
-            let (p1, p0) = two_product(ei, b);
-            let (sum, err) = two_sum(q, p0);
-            if err != 0.0 {
-                h.push(err);
-            }
-            let (qn, err) = fast_two_sum(p1, sum);
-            if err != 0.0 {
-                h.push(err);
-            }
-            q = qn;
-        }
-        if q != 0.0 {
-            h.push(q);
-        }
+        let mut h = vec![0.0; 2 * self.0.len()];
+        let n = scale_into(&self.0, b, &mut h);
+        h.truncate(n);
         Expansion(h)
     }
 
@@ -318,11 +469,7 @@ impl Expansion {
 
     /// The sign of the exact value: the sign of the largest component.
     pub(crate) fn sign(&self) -> Ordering {
-        match self.0.last() {
-            None => Ordering::Equal,
-            Some(&c) if c > 0.0 => Ordering::Greater,
-            Some(_) => Ordering::Less,
-        }
+        sign_of(&self.0)
     }
 
     /// An approximation of the value: the floating-point sum of the components.
@@ -473,6 +620,32 @@ mod tests {
                 Ordering::Equal
             };
             prop_assert_eq!(diff.sign(), sign);
+            // The stack expansions compute the same exact values, without allocation.
+            let stack = |v: &[f64]| -> Stack<8> {
+                v.iter().fold(Stack::<8>::from_pair(0.0, 0.0), |acc, &x| {
+                    let t: Stack<16> = acc.add(&Stack::<2>::from_pair(x, 0.0));
+                    let mut r = Stack::<8>::from_pair(0.0, 0.0);
+                    r.c[..t.n].copy_from_slice(t.components());
+                    r.n = t.n;
+                    r
+                })
+            };
+            let exact = |x: &Expansion| -> Result<BigRational, TestCaseError> {
+                prop_assert!(well_formed(x));
+                Ok(value(x))
+            };
+            let (es, fs) = (stack(&xs), stack(&ys));
+            prop_assert_eq!(exact(&Expansion::from_stack(&es))?, eq.clone());
+            let ssum: Stack<16> = es.add(&fs);
+            prop_assert_eq!(exact(&Expansion::from_stack(&ssum))?, &eq + &fq);
+            let sdiff: Stack<16> = es.sub(&fs);
+            prop_assert_eq!(exact(&Expansion::from_stack(&sdiff))?, &eq - &fq);
+            let sscaled: Stack<16> = es.scale(s);
+            prop_assert_eq!(exact(&Expansion::from_stack(&sscaled))?, &eq * q(s));
+            let sprod: Stack<128> = es.mul(&fs);
+            prop_assert_eq!(exact(&Expansion::from_stack(&sprod))?, &eq * &fq);
+            prop_assert_eq!(sdiff.sign(), sign);
+            prop_assert_eq!(sprod.sign(), (&eq * &fq).cmp(&BigRational::zero()));
             // The estimate of a compressed expansion is within 2 ulps of the value.
             let est = compressed.estimate();
             let err = (q(est) - (&eq + &fq)).abs();

@@ -19,8 +19,12 @@
 //! | `circumradius_*(a, b, c, p, q)` | `\|ab\|²\|bc\|²\|ca\|² - 4O²\|pq\|²` | 6 | `(14 + 448ε)ε` |
 
 pub use crate::basic::{in_circle_error_free, in_circle_filter, orient2d_error_free};
-pub use crate::circumradius::{circumradius_exact, circumradius_filter};
+pub use crate::circumradius::{circumradius_error_free, circumradius_exact, circumradius_filter};
 pub use crate::disk::{
-    beta_circle_exact, beta_circle_filter, beta_lune_exact, beta_lune_filter, dot_exact, dot_filter,
+    beta_circle_error_free, beta_circle_exact, beta_circle_filter, beta_lune_error_free,
+    beta_lune_exact, beta_lune_filter, dot_error_free, dot_exact, dot_filter,
 };
-pub use crate::distance::{distance_to_exact, distance_to_filter, lengths_exact, lengths_filter};
+pub use crate::distance::{
+    distance_to_error_free, distance_to_exact, distance_to_filter, lengths_error_free,
+    lengths_exact, lengths_filter,
+};

@@ -198,3 +198,141 @@ fn orient2d_answers_every_collinear_triple_of_a_grid() {
     assert!(ties > 1000);
     assert_eq!(answered, ties);
 }
+
+/// Every ordered triple of a grid, for the three-point derived predicates.
+fn triples(pts: &[[f64; 2]]) -> impl Iterator<Item = ([f64; 2], [f64; 2], [f64; 2])> + '_ {
+    pts.iter().flat_map(move |&a| {
+        pts.iter()
+            .flat_map(move |&b| pts.iter().map(move |&c| (a, b, c)))
+    })
+}
+
+#[test]
+fn lengths_and_dot_answer_every_tie_of_a_grid() {
+    // Unit grid far from the origin, and the same scaled by 2^-400 and 2^400.
+    for (e, ox, oy) in [
+        (0, 1e9, 7.0),
+        (-400, 0.0, pow2(-395)),
+        (400, pow2(420), 0.0),
+    ] {
+        let pts = grid(5, e, ox, oy);
+        let (mut ties, mut answered) = (0, 0);
+        for (p, q, r) in triples(&pts) {
+            let want = oracle::compare_distance(p, q, r);
+            let ef = stages::lengths_error_free(pt(p), pt(q), pt(p), pt(r));
+            if let Some(s) = ef {
+                assert_eq!(s, want);
+            }
+            let want_dot = oracle::diametral_side(p, q, r);
+            let ef_dot = stages::dot_error_free(pt(r), pt(p), pt(q));
+            if let Some(s) = ef_dot {
+                assert_eq!(s, want_dot);
+            }
+            for (w, f) in [(want, ef), (want_dot, ef_dot)] {
+                if w == Ordering::Equal {
+                    ties += 1;
+                    answered += f.is_some() as usize;
+                }
+            }
+        }
+        assert!(ties > 1000, "scale 2^{e}: {ties} ties");
+        assert_eq!(answered, ties, "scale 2^{e}: every tie answered");
+    }
+}
+
+#[test]
+fn rng_grid_ties_never_reach_the_expansions() {
+    // The RNG on a unit grid: for an edge pq and a witness r at the same
+    // distance from p as q (the far corners of the squares on a side, the
+    // corners across a diagonal), `lune_side` compares equal squared lengths.
+    // The filter leaves every such tie; the error-free stage answers it.
+    let pts = grid(4, 0, 100.0, -7.0);
+    let mut ties = 0;
+    for (p, q, r) in triples(&pts) {
+        let (pp, pq, pr) = (pt(p), pt(q), pt(r));
+        if stages::lengths_filter(pp, pr, pp, pq).is_none() {
+            ties += 1;
+            let s = stages::lengths_error_free(pp, pr, pp, pq);
+            assert_eq!(
+                s,
+                Some(oracle::compare_distance(p, r, q)),
+                "{p:?} {q:?} {r:?}"
+            );
+        }
+    }
+    assert!(ties > 100);
+    // A side pq: the far corner r of the square on it is on the lune boundary.
+    let (p, q, r) = ([0.0, 0.0], [1.0, 0.0], [0.0, 1.0]);
+    assert_eq!(stages::lengths_filter(pt(p), pt(r), pt(p), pt(q)), None);
+    assert_eq!(
+        stages::lengths_error_free(pt(p), pt(r), pt(p), pt(q)),
+        Some(Ordering::Equal)
+    );
+}
+
+#[test]
+fn distance_to_answers_integer_radii() {
+    // 3-4-5 ties around a centre with a half-integer coordinate.
+    let c = Point::new(0.5, -2.0);
+    for (x, want) in [
+        ([3.5, 2.0], Ordering::Equal),
+        ([5.5, -2.0], Ordering::Equal),
+        ([3.5, 1.5], Ordering::Less),
+        ([0.5, 3.5], Ordering::Greater),
+    ] {
+        assert_eq!(
+            stages::distance_to_filter(c, 5.0, pt(x)).is_none(),
+            want == Ordering::Equal
+        );
+        assert_eq!(stages::distance_to_error_free(c, 5.0, pt(x)), Some(want));
+    }
+    // A radius with a long significand: r² rounds, the stage declines.
+    assert_eq!(
+        stages::distance_to_error_free(c, 0.1, pt([0.6, -2.0])),
+        None
+    );
+}
+
+#[test]
+fn beta_stages_answer_exact_boundary_points() {
+    // β = 1.5, pq = (0,0)-(20,0): (6, 12) is on the circle through p.
+    let (p, q) = (Point::new(0.0, 0.0), Point::new(20.0, 0.0));
+    let r = Point::new(6.0, 12.0);
+    assert_eq!(stages::beta_lune_filter(p, q, r, 1.5), None);
+    assert_eq!(
+        stages::beta_lune_error_free(p, q, r, 1.5),
+        Some(Ordering::Equal)
+    );
+    // β = 0.1 + 1 has a long significand: β·dot may round, the stage declines.
+    assert_eq!(stages::beta_lune_error_free(p, q, r, 1.1), None);
+    // β = 5/4, pq = (0,0)-(8,0): (4, 8) is on the circle through p and q.
+    let (q, r) = (Point::new(8.0, 0.0), Point::new(4.0, 8.0));
+    assert_eq!(stages::beta_circle_filter(p, q, r, 1.25), None);
+    assert_eq!(
+        stages::beta_circle_error_free(p, q, r, 1.25),
+        Some(Ordering::Equal)
+    );
+    assert_eq!(stages::beta_circle_error_free(p, q, r, 1.1), None);
+}
+
+#[test]
+fn circumradius_answers_small_integer_ties_and_declines_wide_ones() {
+    // A triangle inscribed in the circle of radius 5; R = |pq| = 5.
+    let (a, b, c) = (
+        Point::new(3.0, 4.0),
+        Point::new(-4.0, -3.0),
+        Point::new(5.0, 0.0),
+    );
+    let (o, q) = (Point::new(0.0, 0.0), Point::new(3.0, -4.0));
+    assert_eq!(stages::circumradius_filter(a, b, c, o, q), None);
+    assert_eq!(
+        stages::circumradius_error_free(a, b, c, o, q),
+        Some(Ordering::Equal)
+    );
+    // Shifted by 2^20 + 1: the differences are the same, but the degree-6
+    // terms of the shifted pq would need more than 53 bits.
+    let t = pow2(20);
+    let far = Point::new(t + 1.0, 0.0);
+    let far_q = Point::new(t + 1.0 + 3.0 * t, -4.0 * t);
+    assert_eq!(stages::circumradius_error_free(a, b, c, far, far_q), None);
+}

@@ -13,8 +13,10 @@
 //! * **grid**: small integers times `2^e` (exact collinearity, cocircularity,
 //!   equal distances, coincident points).
 //!
-//! Every case also checks that each stage (filter and exact) agrees with the
-//! oracle, so the exact stage is tested on all inputs, not only on ties.
+//! Every case also checks that each stage (filter, error-free and exact)
+//! agrees with the oracle whenever it answers, so the exact stage is tested
+//! on all inputs, not only on ties, and the error-free stage on random,
+//! grid, near-degenerate and 2^±k-scaled inputs alike.
 //!
 //! Case count: `PROPTEST_CASES` (proptest default 256). Long mode:
 //! `PROPTEST_CASES=1000000 cargo test -p lune-predicates --release --test oracle`.
@@ -432,6 +434,7 @@ proptest! {
         let want = oracle::compare_distance(v[0], v[1], v[2]);
         prop_assert_eq!(lp::compare_distance(p, q, r), want);
         check_stages(stages::lengths_filter(p, q, p, r), stages::lengths_exact(p, q, p, r), want)?;
+        check_error_free(stages::lengths_error_free(p, q, p, r), want)?;
     }
 
     #[test]
@@ -441,6 +444,7 @@ proptest! {
         let want = oracle::compare_lengths(v[0], v[1], v[2], v[3]);
         prop_assert_eq!(lp::compare_lengths(a, b, c, d), want);
         check_stages(stages::lengths_filter(a, b, c, d), stages::lengths_exact(a, b, c, d), want)?;
+        check_error_free(stages::lengths_error_free(a, b, c, d), want)?;
     }
 
     #[test]
@@ -450,6 +454,7 @@ proptest! {
         let want = oracle::diametral_side(v[0], v[1], v[2]);
         prop_assert_eq!(side_sign(lp::diametral_side(p, q, r)), want);
         check_stages(stages::dot_filter(r, p, q), stages::dot_exact(r, p, q), want)?;
+        check_error_free(stages::dot_error_free(r, p, q), want)?;
         // angle_sign(r, p, q) is the same dot product read as an angle at r.
         prop_assert_eq!(lp::angle_sign(r, p, q), oracle::angle_sign(v[2], v[0], v[1]));
         prop_assert_eq!(lp::angle_sign(p, q, r), oracle::angle_sign(v[0], v[1], v[2]));
@@ -479,7 +484,9 @@ proptest! {
         if let Some(f) = stages::beta_lune_filter(p, q, r, beta) {
             prop_assert_eq!(f, exact_p);
         }
+        check_error_free(stages::beta_lune_error_free(p, q, r, beta), exact_p)?;
         let exact_q = stages::beta_lune_exact(q, p, r, beta);
+        check_error_free(stages::beta_lune_error_free(q, p, r, beta), exact_q)?;
         prop_assert_eq!(exact_p.max(exact_q), want);
         // β = 1 and β = 2 are Gabriel's open disk and the RNG lune.
         prop_assert_eq!(lp::beta_lune_side(p, q, r, 1.0), lp::diametral_side(p, q, r));
@@ -499,6 +506,7 @@ proptest! {
         }
         if oracle::dot_q(&oracle::point_q(v[2]), &oracle::point_q(v[0]), &oracle::point_q(v[1])) >= num_traits::Zero::zero() {
             check_stages(stages::beta_circle_filter(p, q, r, beta), stages::beta_circle_exact(p, q, r, beta), want)?;
+            check_error_free(stages::beta_circle_error_free(p, q, r, beta), want)?;
         }
         prop_assert_eq!(lp::beta_circle_side(p, q, r, 1.0), lp::diametral_side(p, q, r));
     }
@@ -511,6 +519,7 @@ proptest! {
         prop_assert_eq!(lp::compare_circumradius(a, b, c, p, q), want);
         if lp::orient2d(a, b, c) != Orientation::Collinear {
             check_stages(stages::circumradius_filter(a, b, c, p, q), stages::circumradius_exact(a, b, c, p, q), want)?;
+            check_error_free(stages::circumradius_error_free(a, b, c, p, q), want)?;
         }
     }
 
@@ -523,6 +532,7 @@ proptest! {
         let want = oracle::compare_distance_to(v[0], r, v[1]);
         prop_assert_eq!(lp::compare_distance_to(c, r, x), want);
         check_stages(stages::distance_to_filter(c, r, x), stages::distance_to_exact(c, r, x), want)?;
+        check_error_free(stages::distance_to_error_free(c, r, x), want)?;
     }
 
     #[test]
