@@ -1,12 +1,11 @@
 //! The Euclidean minimum spanning tree: Kruskal on Delaunay edges with exact
 //! length order.
 
-use crate::gabriel::gabriel_test;
-use crate::scan::Scan;
-use crate::unionfind::UnionFind;
+use crate::fused::{self, RngTest, EMST, URQ};
 use crate::Graph;
 use lune_delaunay::Triangulation;
-use lune_predicates::{compare_lengths, lune_side, DiskSide, Point};
+#[cfg(doc)]
+use lune_predicates::compare_lengths;
 
 /// A Euclidean minimum spanning tree of the distinct points.
 ///
@@ -52,75 +51,7 @@ use lune_predicates::{compare_lengths, lune_side, DiskSide, Point};
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn emst(t: &Triangulation) -> Graph {
-    let sc = Scan::new(t);
-    let mut cand = Vec::new();
-    sc.for_each_edge(|a, b, apex| {
-        let (pa, pb) = (sc.pt(a), sc.pt(b));
-        let apex = apex.map(|c| c.map(|c| sc.pt(c)));
-        if gabriel_test(pa, pb, apex.into_iter().flatten())
-            && apex
-                .iter()
-                .flatten()
-                .all(|&c| lune_side(pa, pb, c) != DiskSide::Inside)
-        {
-            cand.push((a, b));
-        }
-    });
-    sc.graph(kruskal(sc.pts, cand))
-}
-
-/// Kruskal over `cand` in exact length order.
-pub(crate) fn kruskal(pts: &[Point], cand: Vec<(u32, u32)>) -> Vec<(u32, u32)> {
-    let sorted = sort_by_length(pts, cand);
-    let mut uf = UnionFind::new(pts.len());
-    let mut out = Vec::new();
-    for (a, b) in sorted {
-        if uf.union(a, b) {
-            out.push((a, b));
-        }
-    }
-    out
-}
-
-/// Relative error bound of the rounded squared length, 6ε.
-const KEY_REL_ERR: f64 = 6.0 * f64::EPSILON / 2.0;
-/// Absolute error bound from subnormal underflow, 2^-1070.
-const KEY_ABS_ERR: f64 = f64::from_bits(16);
-
-fn key_err(k: f64) -> f64 {
-    KEY_REL_ERR * k + KEY_ABS_ERR
-}
-
-/// The edges sorted by exact length (see [`emst`] for the argument).
-pub(crate) fn sort_by_length(pts: &[Point], edges: Vec<(u32, u32)>) -> Vec<(u32, u32)> {
-    let pt = |v: u32| pts[v as usize];
-    let mut keyed: Vec<(f64, (u32, u32))> = edges
-        .into_iter()
-        .map(|(a, b)| {
-            let (pa, pb) = (pt(a), pt(b));
-            let (dx, dy) = (pb.x - pa.x, pb.y - pa.y);
-            (dx * dx + dy * dy, (a, b))
-        })
-        .collect();
-    // Keys are sums of squares, >= +0.0 (never -0.0 or NaN in the domain), so
-    // their bit patterns sort like the values.
-    keyed.sort_unstable_by_key(|x| x.0.to_bits());
-    let exact = |x: &(f64, (u32, u32)), y: &(f64, (u32, u32))| {
-        let ((a, b), (c, d)) = (x.1, y.1);
-        compare_lengths(pt(a), pt(b), pt(c), pt(d))
-    };
-    let mut start = 0;
-    for i in 1..=keyed.len() {
-        let split = i == keyed.len() || {
-            let (k0, k1) = (keyed[i - 1].0, keyed[i].0);
-            k0.is_finite() && k1.is_finite() && k1 - k0 > key_err(k0) + key_err(k1)
-        };
-        if split {
-            if i - start > 1 {
-                keyed[start..i].sort_unstable_by(exact);
-            }
-            start = i;
-        }
-    }
-    keyed.into_iter().map(|(_, e)| e).collect()
+    let mut sc = fused::scan(t, RngTest::Urquhart, false);
+    sc.flag_emst(t.points(), URQ, t.num_vertices());
+    sc.graph(t, Some(EMST))
 }

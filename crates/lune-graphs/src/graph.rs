@@ -65,6 +65,19 @@ impl Graph {
         self.is_vertex.iter().filter(|&&b| b).count()
     }
 
+    /// A graph from edges already in the invariant's form: `(i < j)`,
+    /// strictly increasing. Debug builds check it.
+    pub(crate) fn from_sorted(is_vertex: Vec<bool>, edges: Vec<(u32, u32)>) -> Graph {
+        debug_assert!(
+            edges.windows(2).all(|w| w[0] < w[1])
+                && edges
+                    .iter()
+                    .all(|&(i, j)| i < j && is_vertex[i as usize] && is_vertex[j as usize]),
+            "graph invariant: sorted (i < j) edges between distinct vertices, no repeats"
+        );
+        Graph { is_vertex, edges }
+    }
+
     /// `true` if input index `i` is a vertex (the first occurrence of its point).
     #[inline]
     pub fn is_vertex(&self, i: usize) -> bool {

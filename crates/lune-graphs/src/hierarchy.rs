@@ -86,8 +86,8 @@ pub fn hierarchy(t: &Triangulation) -> Result<Certificate, GraphError> {
         emst,
         rng,
         gabriel: gab,
-        delaunay: del,
     } = crate::proximity_graphs(t);
+    let del = crate::delaunay(t);
     let urq = crate::urquhart(t);
     let b1 = crate::beta_skeleton(t, 1.0)?;
     let b15 = crate::beta_skeleton(t, 1.5)?;

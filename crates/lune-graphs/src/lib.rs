@@ -60,6 +60,7 @@ mod conservative_crust;
 mod crust;
 mod delaunay;
 mod emst;
+mod fused;
 mod gabriel;
 mod graph;
 mod hierarchy;

@@ -1,15 +1,13 @@
 //! The four proximity graphs of the hierarchy, in one pass over one mesh.
 
-use crate::emst::kruskal;
-use crate::gabriel::gabriel_test;
-use crate::nng::nng_among;
-use crate::rng::is_rng;
-use crate::scan::Scan;
-use crate::search::DiskSearch;
+use crate::fused::{self, RngTest, EMST, NNG, RNG};
 use crate::Graph;
 use lune_delaunay::Triangulation;
 
-/// NNG, EMST, RNG, Gabriel and Delaunay graphs of one triangulation.
+/// NNG, EMST, RNG and Gabriel graphs of one triangulation.
+///
+/// The Delaunay graph, the top of the chain, is not built here (it is
+/// [`crate::delaunay`], a copy of the triangulation's edges).
 #[derive(Clone, Debug, PartialEq)]
 pub struct ProximityGraphs {
     /// [`crate::nng`].
@@ -20,20 +18,33 @@ pub struct ProximityGraphs {
     pub rng: Graph,
     /// [`crate::gabriel`].
     pub gabriel: Graph,
-    /// [`crate::delaunay`].
-    pub delaunay: Graph,
 }
 
-/// The chain NNG ⊆ EMST ⊆ RNG ⊆ Gabriel ⊆ Delaunay, computed together.
+/// The chain NNG ⊆ EMST ⊆ RNG ⊆ Gabriel, computed together.
 ///
-/// Identical results to the five separate functions, faster: one mesh view,
-/// one pass over the edges (Gabriel test, Urquhart apex test, 60° certificate,
-/// complete lune search only where needed), Kruskal on the RNG edges (every
-/// MST lies in the RNG), and the NNG from the same rings.
+/// Identical results to the four separate functions (the EMST: the same
+/// tree whenever the MST is unique, else another MST), less work:
+/// 1. one sequential pass over the quad-edge's edges: the Gabriel test on
+///    the two apexes; for each Gabriel edge its rounded squared length
+///    (the key), an offer to the nearest-neighbour minima of both ends, the
+///    Urquhart apex test, the 60° certificate, and the complete lune search
+///    only where neither decides;
+/// 2. the NNG flags: an edge tied (exactly) with the nearest neighbour of
+///    one of its ends;
+/// 3. Kruskal on the RNG edges (every MST lies in the RNG), in exact length
+///    order from a radix sort of the keys with an exact fix-up of near ties;
+/// 4. one counting sort of the Gabriel edges by their smaller end: each of
+///    the four graphs is a filtered copy of that one sorted list (they are
+///    nested).
 ///
 /// # Complexity
-/// O(n log n) after the triangulation (the sorts); the graph tests O(n)
-/// for uniform points.
+/// O(n) after the triangulation for uniform points (a constant expected
+/// number of sites in each lune search; radix and counting sorts); worst
+/// case O(n²) searches, as [`crate::rng`].
+///
+/// # Exactness
+/// Every decision is an exact predicate, or a float comparison of keys
+/// certified by its error bound (`docs/graphs.md`, "The float key").
 ///
 /// # Example
 /// ```
@@ -46,29 +57,19 @@ pub struct ProximityGraphs {
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn proximity_graphs(t: &Triangulation) -> ProximityGraphs {
-    let sc = Scan::new(t);
-    let mut search = DiskSearch::new(sc.n());
-    let (mut del, mut gab, mut rng) = (Vec::new(), Vec::new(), Vec::new());
-    sc.for_each_edge(|a, b, apex| {
-        del.push((a, b));
-        let (pa, pb) = (sc.pt(a), sc.pt(b));
-        let apex = apex.map(|c| c.map(|c| sc.pt(c)));
-        if !gabriel_test(pa, pb, apex.into_iter().flatten()) {
-            return;
-        }
-        gab.push((a, b));
-        if is_rng(&sc, &mut search, a, b, apex) {
-            rng.push((a, b));
-        }
-    });
-    let emst = kruskal(sc.pts, rng.clone());
-    // Every nearest-neighbour pair is a Gabriel edge.
-    let nng = nng_among(&sc, &gab);
+    let pts = t.points();
+    let mut sc = fused::scan(t, RngTest::Complete, true);
+    sc.flag_nng(pts);
+    sc.flag_emst(pts, RNG, t.num_vertices());
+    let mut g = sc
+        .graphs(t, &[None, Some(RNG), Some(EMST), Some(NNG)])
+        .into_iter();
+    let mut next = || g.next().expect("four graphs asked, four built");
+    let (gabriel, rng, emst, nng) = (next(), next(), next(), next());
     ProximityGraphs {
-        nng: sc.graph(nng),
-        emst: sc.graph(emst),
-        rng: sc.graph(rng),
-        gabriel: sc.graph(gab),
-        delaunay: sc.graph(del),
+        nng,
+        emst,
+        rng,
+        gabriel,
     }
 }

@@ -1,13 +1,11 @@
 //! The relative neighbourhood graph (open lune), from the Delaunay
 //! triangulation, with a complete witness search.
 
-use crate::gabriel::gabriel_test;
-use crate::scan::Scan;
-use crate::search::DiskSearch;
+use crate::fused::{self, RngTest, RNG};
 use crate::Graph;
-use core::cmp::Ordering;
 use lune_delaunay::Triangulation;
-use lune_predicates::{beta_circle_side, compare_distance, lune_side, DiskSide, Point};
+#[cfg(doc)]
+use lune_predicates::{compare_distance, lune_side};
 
 /// The relative neighbourhood graph: `pq` is an edge iff no other point `r`
 /// has `max(|pr|, |qr|) < |pq|`.
@@ -61,69 +59,5 @@ use lune_predicates::{beta_circle_side, compare_distance, lune_side, DiskSide, P
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn rng(t: &Triangulation) -> Graph {
-    let sc = Scan::new(t);
-    let mut search = DiskSearch::new(sc.n());
-    let mut edges = Vec::new();
-    sc.for_each_edge(|a, b, apex| {
-        let (pa, pb) = (sc.pt(a), sc.pt(b));
-        let apex = apex.map(|c| c.map(|c| sc.pt(c)));
-        if gabriel_test(pa, pb, apex.into_iter().flatten()) && is_rng(&sc, &mut search, a, b, apex)
-        {
-            edges.push((a, b));
-        }
-    });
-    sc.graph(edges)
-}
-
-/// For a Gabriel edge `ab` with the given apex points: is it an RNG edge?
-/// Urquhart rejection, the 60° certificate, then the complete search.
-#[inline]
-pub(crate) fn is_rng(
-    sc: &Scan<'_>,
-    search: &mut DiskSearch,
-    a: u32,
-    b: u32,
-    apex: [Option<Point>; 2],
-) -> bool {
-    let (pa, pb) = (sc.pt(a), sc.pt(b));
-    if apex
-        .iter()
-        .flatten()
-        .any(|&c| lune_side(pa, pb, c) == DiskSide::Inside)
-    {
-        return false;
-    }
-    apexes_cover_lune(pa, pb, apex) || !has_lune_witness(sc, search, a, b)
-}
-
-/// `β₀` slightly above `2/√3`, so that `arcsin(1/β₀) < 60°`.
-const SIXTY_DEGREES_BETA: f64 = 1.154_71;
-
-/// The 60° certificate: for a Gabriel edge `ab`, the open half-lune on one
-/// side of the line `ab` lies in the open circumdisk of the triangle `abc` on
-/// that side whenever the angle `acb` is at most 60° (see `docs/graphs.md`),
-/// so it holds no site. `true` if that holds on both sides (a side without a
-/// triangle is outside the hull and holds no site). The angle test is the
-/// exact circle-based predicate with `β₀`: not `Inside` means
-/// `angle acb <= arcsin(1/β₀) < 60°`.
-#[inline]
-pub(crate) fn apexes_cover_lune(pa: Point, pb: Point, apex: [Option<Point>; 2]) -> bool {
-    apex.into_iter()
-        .flatten()
-        .all(|c| beta_circle_side(pa, pb, c, SIXTY_DEGREES_BETA) != DiskSide::Inside)
-}
-
-/// Is some site strictly inside the open lune of `ab`? Complete.
-#[inline]
-pub(crate) fn has_lune_witness(sc: &Scan<'_>, search: &mut DiskSearch, a: u32, b: u32) -> bool {
-    let (pa, pb) = (sc.pt(a), sc.pt(b));
-    search.any(
-        |v| sc.neighbors(v),
-        a,
-        // `b` itself is on the circle: skip it without a predicate (an exact
-        // tie would cost the slow path).
-        |v| v != b && compare_distance(pa, sc.pt(v), pb) == Ordering::Less,
-        // `v` is inside B(a, |ab|); it is a witness iff also |bv| < |ab|.
-        |v| compare_distance(pb, sc.pt(v), pa) == Ordering::Less,
-    )
+    fused::scan(t, RngTest::Complete, false).graph(t, Some(RNG))
 }

@@ -8,7 +8,7 @@
 //! CSR [`Mesh`](crate::mesh::Mesh).
 
 use crate::Graph;
-use lune_delaunay::{Point, Triangulation, VertexId};
+use lune_delaunay::{Point, Triangulation};
 
 pub(crate) struct Scan<'t> {
     pub(crate) t: &'t Triangulation,
@@ -42,13 +42,6 @@ impl<'t> Scan<'t> {
             let right = t.left_face(s).map(|_| t.dest(t.lnext(s)).index() as u32);
             f(a, b, [left, right]);
         }
-    }
-
-    #[inline]
-    pub(crate) fn neighbors(&self, v: u32) -> impl Iterator<Item = u32> + 't {
-        self.t
-            .neighbors(VertexId::from_index(v as usize))
-            .map(|w| w.index() as u32)
     }
 
     pub(crate) fn graph(&self, edges: Vec<(u32, u32)>) -> Graph {

@@ -27,11 +27,25 @@
 //! Linear in the number of sites inside the disk plus their degrees; for
 //! uniform points and an edge of typical length, a handful of sites.
 
+use core::cmp::Ordering;
+use lune_delaunay::{EdgeRef, Triangulation};
+use lune_predicates::compare_distance;
+
 pub(crate) struct DiskSearch {
     mark: Vec<u32>,
     stamp: u32,
     stack: Vec<u32>,
+    edges: Vec<EdgeRef>,
+    /// The sites seen by the current [`DiskSearch::lune_has_site`], while
+    /// there are few of them (a scan of a short list in L1 instead of a
+    /// random access into `mark`).
+    seen: Vec<u32>,
+    /// The current search outgrew `seen` and uses `mark` with `stamp`.
+    big: bool,
 }
+
+/// Up to this many sites a search remembers them in a list.
+const SMALL_SEARCH: usize = 48;
 
 impl DiskSearch {
     pub(crate) fn new(n: usize) -> Self {
@@ -39,7 +53,82 @@ impl DiskSearch {
             mark: vec![0; n],
             stamp: 0,
             stack: Vec::new(),
+            edges: Vec::new(),
+            seen: Vec::with_capacity(SMALL_SEARCH),
+            big: false,
         }
+    }
+
+    /// Mark `w` as seen by the current lune search; `false` if it already was.
+    #[inline]
+    fn first_visit(&mut self, w: u32) -> bool {
+        if self.big {
+            let m = &mut self.mark[w as usize];
+            let fresh = *m != self.stamp;
+            *m = self.stamp;
+            return fresh;
+        }
+        if self.seen.contains(&w) {
+            return false;
+        }
+        self.seen.push(w);
+        if self.seen.len() > SMALL_SEARCH {
+            let stamp = self.next_stamp();
+            for &v in &self.seen {
+                self.mark[v as usize] = stamp;
+            }
+            self.big = true;
+        }
+        true
+    }
+
+    fn next_stamp(&mut self) -> u32 {
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            self.mark.iter_mut().for_each(|x| *x = 0);
+            self.stamp = 1;
+        }
+        self.stamp
+    }
+
+    /// Is some site strictly inside the open lune of the Delaunay edge
+    /// `e = a → b`? Complete: the search visits every site of the open disk
+    /// `B(a, |ab|)`, which contains the lune (module docs), walking the
+    /// quad-edge rings directly: a site `w` reached through `v → w` is
+    /// expanded by turning `onext` round `w → v`, so no ring needs a
+    /// per-vertex entry point.
+    pub(crate) fn lune_has_site(&mut self, t: &Triangulation, e: EdgeRef) -> bool {
+        let pts = t.points();
+        let (a, b) = (t.org(e).index(), t.dest(e).index());
+        let (pa, pb) = (pts[a], pts[b]);
+        self.big = false;
+        self.seen.clear();
+        // `b` is on the circle: not in the open disk, never a witness (and
+        // an exact tie would cost the slow path).
+        self.seen.extend([a as u32, b as u32]);
+        self.edges.clear();
+        self.edges.push(e);
+        while let Some(first) = self.edges.pop() {
+            let mut f = first;
+            loop {
+                let w = t.dest(f).index();
+                if self.first_visit(w as u32) {
+                    let pw = pts[w];
+                    if compare_distance(pa, pw, pb) == Ordering::Less {
+                        // In B(a, |ab|); a witness iff also |bw| < |ab|.
+                        if compare_distance(pb, pw, pa) == Ordering::Less {
+                            return true;
+                        }
+                        self.edges.push(f.sym());
+                    }
+                }
+                f = t.onext(f);
+                if f == first {
+                    break;
+                }
+            }
+        }
+        false
     }
 
     /// Visit every site `v ≠ a` with `within(v)` (which must describe an open
@@ -52,12 +141,7 @@ impl DiskSearch {
         mut within: impl FnMut(u32) -> bool,
         mut f: impl FnMut(u32) -> bool,
     ) -> bool {
-        self.stamp = self.stamp.wrapping_add(1);
-        if self.stamp == 0 {
-            self.mark.iter_mut().for_each(|x| *x = 0);
-            self.stamp = 1;
-        }
-        let stamp = self.stamp;
+        let stamp = self.next_stamp();
         self.stack.clear();
         self.mark[a as usize] = stamp;
         self.stack.push(a);

@@ -206,7 +206,6 @@ fn proximity_graphs_equal_the_separate_functions() {
         .collect();
     let t = tri(&pts);
     let p = g::proximity_graphs(&t);
-    assert_eq!(p.delaunay, g::delaunay(&t));
     assert_eq!(p.gabriel, g::gabriel(&t));
     assert_eq!(p.rng, g::rng(&t));
     assert_eq!(p.nng, g::nng(&t));

@@ -1,0 +1,593 @@
+//! The fast path of Gabriel, RNG, NNG and EMST: one sequential pass over the
+//! quad-edge's undirected edges, then per-edge flags, then ONE counting sort
+//! of the Gabriel edges from which every requested graph is read off.
+//!
+//! ```text
+//!   scan          per Delaunay edge ab (storage order, spatially coherent):
+//!                   apexes c, d through onext; Gabriel test on c, d
+//!                   Gabriel edge → key = fl(|ab|²), offers to the NNG minima,
+//!                   Urquhart apex test, 60° certificate, complete search
+//!   nng flags     per Gabriel edge: tied with the exact nearest of an end?
+//!   kruskal       radix order of the candidates' keys, exact fix-up of
+//!                 near ties, union–find: EMST flags
+//!   emit          counting sort by the smaller input index, once; each
+//!                 graph is a filtered copy of that sorted list
+//! ```
+//!
+//! Every MST lies in the RNG, every NNG edge too, and the RNG lies in the
+//! Gabriel graph, so the Gabriel edges carry all four graphs: one sort serves
+//! them all.
+//!
+//! # The float key and what it may decide
+//! `key = fl(fl(dx²) + fl(dy²))` with `dx = fl(b.x - a.x)`, `dy = fl(b.y - a.y)`.
+//! Every term is non-negative and passes through at most four roundings, so
+//! `|key - |ab|²| ≤ γ₄ |ab|²` (`γ₄ = 4u/(1-4u)`, `u = 2⁻⁵³`) plus, near
+//! the bottom of the range, the absolute error of subnormal results (at most
+//! `2⁻¹⁰⁷⁴` per rounding). [`certainly_shorter`] compares two keys with the
+//! wider margin `6u` per key plus `2⁻¹⁰⁷⁰`, which also absorbs the roundings
+//! of the comparison itself: when it says `true`, the first segment is
+//! EXACTLY shorter. When it cannot say, the caller asks the exact predicate
+//! ([`compare_distance`] or [`compare_lengths`], filter + expansion
+//! fallback). No decision rests on a float comparison that is not certified.
+
+use crate::search::DiskSearch;
+use crate::unionfind::UnionFind;
+use crate::Graph;
+use core::cmp::Ordering;
+use lune_delaunay::{EdgeRef, Point, Triangulation};
+use lune_predicates::{
+    beta_circle_side, compare_distance, compare_lengths, diametral_side, lune_side, DiskSide,
+};
+
+/// The edge is an RNG edge.
+pub(crate) const RNG: u8 = 1;
+/// The edge is in the EMST.
+pub(crate) const EMST: u8 = 2;
+/// The edge is an NNG edge.
+pub(crate) const NNG: u8 = 4;
+/// No apex is strictly inside the open lune: not strictly longest in an
+/// incident triangle (Urquhart), an EMST candidate.
+pub(crate) const URQ: u8 = 8;
+
+/// How much of the RNG test the scan runs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum RngTest {
+    /// None (Gabriel or NNG alone).
+    Skip,
+    /// The Urquhart apex test only: the [`URQ`] flag (EMST candidates).
+    Urquhart,
+    /// The complete RNG test: [`URQ`] and [`RNG`].
+    Complete,
+}
+
+/// Relative error margin of one key, `6u = 3·2⁻⁵²` (the bound is `γ₄ ≈ 4u`).
+const KEY_REL_ERR: f64 = 3.0 * f64::EPSILON;
+/// Absolute error margin of one key (subnormal roundings), `2⁻¹⁰⁷⁰`.
+const KEY_ABS_ERR: f64 = f64::from_bits(16);
+
+/// The squared length key `fl(fl(dx²) + fl(dy²))` of the segment `ab`.
+#[inline]
+pub(crate) fn key(a: Point, b: Point) -> f64 {
+    let (dx, dy) = (b.x - a.x, b.y - a.y);
+    dx * dx + dy * dy
+}
+
+#[inline]
+fn key_err(k: f64) -> f64 {
+    KEY_REL_ERR * k + KEY_ABS_ERR
+}
+
+/// `true` only if the segment with key `k0` is EXACTLY shorter than the one
+/// with key `k1` (see the module docs); `false` means "not certain".
+#[inline]
+pub(crate) fn certainly_shorter(k0: f64, k1: f64) -> bool {
+    k1 - k0 > key_err(k0) + key_err(k1)
+}
+
+/// The Gabriel edges of a triangulation with their keys and flags.
+pub(crate) struct Scanned {
+    /// `(a, b)` input indices, in scan order (not `a < b`).
+    pub(crate) edges: Vec<(u32, u32)>,
+    /// `fl(|ab|²)` of each edge.
+    pub(crate) keys: Vec<f64>,
+    /// [`RNG`], [`EMST`], [`NNG`], [`URQ`] bits of each edge.
+    pub(crate) flags: Vec<u8>,
+    nearest: Option<Nearest>,
+}
+
+/// Per input index: an exact nearest neighbour among the offered edges.
+struct Nearest {
+    nbr: Vec<u32>,
+    key: Vec<f64>,
+}
+
+const NONE: u32 = u32::MAX;
+
+impl Nearest {
+    fn new(n: usize) -> Self {
+        Nearest {
+            nbr: vec![NONE; n],
+            key: vec![f64::INFINITY; n],
+        }
+    }
+
+    /// Offer `b` (at key `k`) as nearest neighbour of `a`. Invariant: `nbr[a]`
+    /// is an exact nearest neighbour among the offers so far (the first of
+    /// tied ones), `key[a]` its key.
+    #[inline]
+    fn offer(&mut self, pts: &[Point], a: usize, b: u32, k: f64) {
+        let cur = self.nbr[a];
+        let better = cur == NONE || {
+            let kc = self.key[a];
+            certainly_shorter(k, kc)
+                || (!certainly_shorter(kc, k)
+                    && compare_distance(pts[a], pts[b as usize], pts[cur as usize])
+                        == Ordering::Less)
+        };
+        if better {
+            self.nbr[a] = b;
+            self.key[a] = k;
+        }
+    }
+
+    /// Is `b` (at key `k`) a nearest neighbour of `a` (exactly as close as
+    /// `nbr[a]`)?
+    #[inline]
+    fn tied(&self, pts: &[Point], a: usize, b: u32, k: f64) -> bool {
+        let cur = self.nbr[a];
+        cur == b
+            || (!certainly_shorter(self.key[a], k)
+                && compare_distance(pts[a], pts[b as usize], pts[cur as usize]) == Ordering::Equal)
+    }
+}
+
+/// The open 60° certificate's `β₀`, slightly above `2/√3`, so that
+/// `arcsin(1/β₀) < 60°` (see `docs/graphs.md`, "RNG").
+const SIXTY_DEGREES_BETA: f64 = 1.154_71;
+
+/// `c` is strictly outside the closed diametral disk of `ab` (or absent).
+#[inline]
+fn gabriel_side(pa: Point, pb: Point, c: Option<Point>) -> bool {
+    c.is_none_or(|c| diametral_side(pa, pb, c) == DiskSide::Outside)
+}
+
+/// `c` is strictly inside the open lune of `ab`.
+#[inline]
+fn in_lune(pa: Point, pb: Point, c: Option<Point>) -> bool {
+    c.is_some_and(|c| lune_side(pa, pb, c) == DiskSide::Inside)
+}
+
+/// The 60° certificate on the side of apex `c`: the open half-lune on that
+/// side lies in the (empty) open circumdisk of `abc` when the angle `acb` is
+/// at most 60°; a side without a triangle is outside the hull.
+#[inline]
+fn half_lune_covered(pa: Point, pb: Point, c: Option<Point>) -> bool {
+    c.is_none_or(|c| beta_circle_side(pa, pb, c, SIXTY_DEGREES_BETA) != DiskSide::Inside)
+}
+
+/// No apex on this side (the outer face).
+const NO_APEX: u32 = u32::MAX;
+
+/// The apex of the triangle left of `e` ([`NO_APEX`] for the outer face):
+/// for `e = a → b` with left face `abc`, `onext(e) = a → c`.
+#[inline]
+fn left_apex(t: &Triangulation, e: EdgeRef) -> u32 {
+    match t.left_face(e) {
+        Some(_) => t.dest(t.onext(e)).index() as u32,
+        None => NO_APEX,
+    }
+}
+
+/// Edges per chunk of the scan. The scan gathers the indices, then the
+/// points, of a chunk in two tight loops before testing them: the loads of
+/// many edges are then in flight at once (the quad-edge and the points are
+/// read at scattered addresses, and one dependent load after another would
+/// leave the scan waiting on memory).
+const CHUNK: usize = 256;
+
+/// One pass over the Delaunay edges: the Gabriel edges, their keys, the RNG
+/// flags (per `rng`) and, if `nng`, the exact nearest neighbour of every
+/// vertex (resolved into [`NNG`] flags by [`Scanned::flag_nng`]).
+pub(crate) fn scan(t: &Triangulation, rng: RngTest, nng: bool) -> Scanned {
+    let pts = t.points();
+    // About 2/3 of the Delaunay edges are Gabriel for uniform points.
+    let cap = t.num_edges() - t.num_edges() / 3 + 8;
+    let mut edges: Vec<(u32, u32)> = Vec::with_capacity(cap);
+    let mut keys = Vec::with_capacity(cap);
+    let mut flags = Vec::with_capacity(cap);
+    let mut nearest = nng.then(|| Nearest::new(pts.len()));
+    let mut search = (rng == RngTest::Complete).then(|| DiskSearch::new(pts.len()));
+    let mut quads = t.edge_refs();
+    let mut ids: Vec<(EdgeRef, [u32; 4])> = Vec::with_capacity(CHUNK);
+    let mut geo: Vec<[Point; 4]> = Vec::with_capacity(CHUNK);
+    let pt = |i: u32| pts.get(i as usize).copied().unwrap_or(Point::new(0.0, 0.0));
+    loop {
+        ids.clear();
+        ids.extend(quads.by_ref().take(CHUNK).map(|e| {
+            let (a, b) = (t.org(e).index() as u32, t.dest(e).index() as u32);
+            (e, [a, b, left_apex(t, e), left_apex(t, e.sym())])
+        }));
+        if ids.is_empty() {
+            break;
+        }
+        geo.clear();
+        geo.extend(ids.iter().map(|(_, v)| v.map(pt)));
+        let first_new = edges.len();
+        for (&(e, v), &[pa, pb, pc, pd]) in ids.iter().zip(&geo) {
+            let c = (v[2] != NO_APEX).then_some(pc);
+            let d = (v[3] != NO_APEX).then_some(pd);
+            if !(gabriel_side(pa, pb, c) && gabriel_side(pa, pb, d)) {
+                continue;
+            }
+            let mut f = 0;
+            if rng != RngTest::Skip && !in_lune(pa, pb, c) && !in_lune(pa, pb, d) {
+                f |= URQ;
+                if let Some(s) = search.as_mut() {
+                    if (half_lune_covered(pa, pb, c) && half_lune_covered(pa, pb, d))
+                        || !s.lune_has_site(t, e)
+                    {
+                        f |= RNG;
+                    }
+                }
+            }
+            edges.push((v[0], v[1]));
+            keys.push(key(pa, pb));
+            flags.push(f);
+        }
+        if let Some(nr) = nearest.as_mut() {
+            for (&(a, b), &k) in edges[first_new..].iter().zip(&keys[first_new..]) {
+                nr.offer(pts, a as usize, b, k);
+                nr.offer(pts, b as usize, a, k);
+            }
+        }
+    }
+    Scanned {
+        edges,
+        keys,
+        flags,
+        nearest,
+    }
+}
+
+impl Scanned {
+    /// Set [`NNG`] on every edge tied with the nearest neighbour of one of
+    /// its ends (all ties kept). Requires `scan(.., nng = true)`.
+    pub(crate) fn flag_nng(&mut self, pts: &[Point]) {
+        let nr = self
+            .nearest
+            .as_ref()
+            .expect("flag_nng needs the nearest neighbours of the scan");
+        for ((&(a, b), &k), f) in self.edges.iter().zip(&self.keys).zip(&mut self.flags) {
+            if nr.tied(pts, a as usize, b, k) || nr.tied(pts, b as usize, a, k) {
+                *f |= NNG;
+            }
+        }
+    }
+
+    /// Kruskal over the edges flagged `candidates` ([`RNG`] or [`URQ`]: both
+    /// hold every MST) in exact length order: set [`EMST`] on the tree edges.
+    pub(crate) fn flag_emst(&mut self, pts: &[Point], candidates: u8, num_vertices: usize) {
+        let ids: Vec<u32> = (0..self.edges.len() as u32)
+            .filter(|&i| self.flags[i as usize] & candidates != 0)
+            .collect();
+        let order = length_order(pts, &self.edges, &self.keys, ids);
+        let mut uf = UnionFind::new(pts.len());
+        let mut left = num_vertices.saturating_sub(1);
+        for i in order {
+            if left == 0 {
+                break;
+            }
+            let (a, b) = self.edges[i as usize];
+            if uf.union(a, b) {
+                self.flags[i as usize] |= EMST;
+                left -= 1;
+            }
+        }
+    }
+
+    /// The one graph `select` names (see [`Scanned::graphs`]).
+    pub(crate) fn graph(&self, t: &Triangulation, select: Option<u8>) -> Graph {
+        let mut g = self.graphs(t, &[select]);
+        g.pop().expect("one graph asked, one built")
+    }
+
+    /// The graphs `select` names (`None`: every Gabriel edge; `Some(bit)`:
+    /// the edges with that flag), in one counting sort.
+    pub(crate) fn graphs(&self, t: &Triangulation, select: &[Option<u8>]) -> Vec<Graph> {
+        let keep = |f: u8, s: Option<u8>| s.is_none_or(|bit| f & bit != 0);
+        let any = |f: u8| select.iter().any(|&s| keep(f, s));
+        let sorted = sort_by_smaller_end(
+            t.points().len(),
+            self.edges
+                .iter()
+                .zip(&self.flags)
+                .filter(|(_, &f)| any(f))
+                .map(|(&e, &f)| (e, f)),
+        );
+        let is_vertex = is_vertex(t);
+        select
+            .iter()
+            .map(|&s| {
+                let edges = sorted
+                    .iter()
+                    .filter(|&&(_, f)| keep(f, s))
+                    .map(|&(e, _)| e)
+                    .collect();
+                Graph::from_sorted(is_vertex.clone(), edges)
+            })
+            .collect()
+    }
+}
+
+/// Per input index: `true` if it is a vertex (the first occurrence of its point).
+pub(crate) fn is_vertex(t: &Triangulation) -> Vec<bool> {
+    let mut is_vertex = vec![false; t.points().len()];
+    for v in t.vertices() {
+        is_vertex[v.index()] = true;
+    }
+    is_vertex
+}
+
+/// Input indices fit in 28 bits ([`lune_delaunay::MAX_POINTS`] `< 2²⁸`): the
+/// top four bits of a packed entry carry the flags.
+const INDEX_BITS: u32 = 28;
+const INDEX_MASK: u32 = (1 << INDEX_BITS) - 1;
+
+/// Edges (any orientation, no repeats) with 4-bit flags, sorted as `(i < j)`
+/// pairs: a counting sort on the smaller end, then a sort of each bucket (a
+/// handful of entries) by the larger end. O(n + E).
+pub(crate) fn sort_by_smaller_end(
+    n: usize,
+    edges: impl Iterator<Item = ((u32, u32), u8)> + Clone,
+) -> Vec<((u32, u32), u8)> {
+    // end[i] = start of bucket i + 1 after the prefix sums; it becomes the
+    // end of bucket i after the scatter.
+    let mut end = vec![0u32; n];
+    let mut total = 0usize;
+    for ((a, b), _) in edges.clone() {
+        end[a.min(b) as usize] += 1;
+        total += 1;
+    }
+    let mut acc = 0u32;
+    for c in end.iter_mut() {
+        acc += *c;
+        *c = acc - *c;
+    }
+    let mut packed = vec![0u32; total];
+    for ((a, b), f) in edges {
+        let lo = a.min(b) as usize;
+        debug_assert!(
+            a.max(b) <= INDEX_MASK && f < 16,
+            "packing: index < 2^28, 4 flag bits"
+        );
+        packed[end[lo] as usize] = a.max(b) | (u32::from(f) << INDEX_BITS);
+        end[lo] += 1;
+    }
+    let mut out = Vec::with_capacity(total);
+    let mut start = 0usize;
+    for (lo, &stop) in end.iter().enumerate() {
+        let bucket = &mut packed[start..stop as usize];
+        start = stop as usize;
+        if bucket.len() > 1 {
+            bucket.sort_unstable_by_key(|&x| x & INDEX_MASK);
+        }
+        for &x in bucket.iter() {
+            out.push(((lo as u32, x & INDEX_MASK), (x >> INDEX_BITS) as u8));
+        }
+    }
+    out
+}
+
+/// The ids sorted by the EXACT length of `edges[id]`, ties by id.
+///
+/// 1. LSD radix sort (11-bit digits, constant digits skipped) of
+///    `(prefix << 32) | id`, where `prefix` is the top 32 bits of the key's
+///    bit pattern: keys are `≥ +0.0` (sums of squares, never NaN in the
+///    domain), so their bit patterns order like the values, and the prefix
+///    orders them up to equal prefixes.
+/// 2. Cut the sequence into runs: a cut before position `i` when its prefix
+///    differs from the previous one AND the largest key of the current run is
+///    [`certainly_shorter`] than the smallest key with `i`'s prefix
+///    (`prefix << 32`), which every later key reaches. So every edge of a run
+///    is exactly shorter than every edge after it.
+/// 3. Sort each run of two or more by (exact length, id): the keys decide when
+///    certain, [`compare_lengths`] otherwise.
+pub(crate) fn length_order(
+    pts: &[Point],
+    edges: &[(u32, u32)],
+    keys: &[f64],
+    ids: Vec<u32>,
+) -> Vec<u32> {
+    let mut packed: Vec<u64> = ids
+        .iter()
+        .map(|&i| (keys[i as usize].to_bits() >> 32) << 32 | u64::from(i))
+        .collect();
+    drop(ids);
+    radix_sort_high(&mut packed);
+    let prefix = |x: u64| x >> 32;
+    let id = |x: u64| (x & 0xffff_ffff) as u32;
+    let k = |x: u64| keys[id(x) as usize];
+    let exact = |x: &u64, y: &u64| {
+        let (i, j) = (id(*x), id(*y));
+        let (ki, kj) = (keys[i as usize], keys[j as usize]);
+        let by_length = if certainly_shorter(ki, kj) {
+            Ordering::Less
+        } else if certainly_shorter(kj, ki) {
+            Ordering::Greater
+        } else {
+            let ((a, b), (c, d)) = (edges[i as usize], edges[j as usize]);
+            let p = |v: u32| pts[v as usize];
+            compare_lengths(p(a), p(b), p(c), p(d))
+        };
+        by_length.then(i.cmp(&j))
+    };
+    let mut start = 0;
+    let mut run_max = f64::NEG_INFINITY;
+    for i in 0..=packed.len() {
+        let cut = i == packed.len()
+            || (i > 0 && prefix(packed[i]) != prefix(packed[i - 1]) && {
+                let floor = f64::from_bits(prefix(packed[i]) << 32);
+                certainly_shorter(run_max, floor)
+            });
+        if cut {
+            if i - start > 1 {
+                packed[start..i].sort_unstable_by(exact);
+            }
+            start = i;
+            run_max = f64::NEG_INFINITY;
+        }
+        if i < packed.len() {
+            run_max = run_max.max(k(packed[i]));
+        }
+    }
+    packed.into_iter().map(id).collect()
+}
+
+/// Stable LSD radix sort of `v` by its top 32 bits (three digits of 11, 11
+/// and 10 bits; a digit shared by every entry costs only its histogram).
+fn radix_sort_high(v: &mut Vec<u64>) {
+    if v.len() < 64 {
+        v.sort_unstable_by_key(|&x| x >> 32);
+        return;
+    }
+    let mut tmp = vec![0u64; v.len()];
+    for (shift, bits) in [(32u32, 11u32), (43, 11), (54, 10)] {
+        let mask = (1u64 << bits) - 1;
+        let mut count = vec![0usize; 1 << bits];
+        for &x in v.iter() {
+            count[((x >> shift) & mask) as usize] += 1;
+        }
+        if count.contains(&v.len()) {
+            continue;
+        }
+        let mut acc = 0;
+        for c in count.iter_mut() {
+            acc += *c;
+            *c = acc - *c;
+        }
+        for &x in v.iter() {
+            let d = ((x >> shift) & mask) as usize;
+            tmp[count[d]] = x;
+            count[d] += 1;
+        }
+        core::mem::swap(v, &mut tmp);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(x: f64, y: f64) -> Point {
+        Point::new(x, y)
+    }
+
+    /// The plain exact order: (compare_lengths, id).
+    fn plain(pts: &[Point], edges: &[(u32, u32)]) -> Vec<u32> {
+        let mut ids: Vec<u32> = (0..edges.len() as u32).collect();
+        let q = |v: u32| pts[v as usize];
+        ids.sort_by(|&i, &j| {
+            let ((a, b), (c, d)) = (edges[i as usize], edges[j as usize]);
+            compare_lengths(q(a), q(b), q(c), q(d)).then(i.cmp(&j))
+        });
+        ids
+    }
+
+    fn order(pts: &[Point], edges: &[(u32, u32)]) -> Vec<u32> {
+        let keys: Vec<f64> = edges
+            .iter()
+            .map(|&(a, b)| key(pts[a as usize], pts[b as usize]))
+            .collect();
+        length_order(pts, edges, &keys, (0..edges.len() as u32).collect())
+    }
+
+    /// Segments from point 0 to each other point.
+    fn star(pts: &[Point]) -> Vec<(u32, u32)> {
+        (1..pts.len() as u32).map(|j| (0, j)).collect()
+    }
+
+    #[test]
+    fn length_order_with_exact_ties_and_one_ulp_near_ties() {
+        // |o q| = 5 for (3,4), (5,0), (4,3), (0,5); one ulp above and below 5
+        // along an axis; and far apart lengths. Many runs of 64+ entries
+        // exercise the radix path.
+        let o = p(0.0, 0.0);
+        let up = f64::from_bits(5f64.to_bits() + 1);
+        let down = f64::from_bits(5f64.to_bits() - 1);
+        let mut pts = vec![o];
+        for r in 0..40 {
+            pts.extend([
+                p(3.0, 4.0),
+                p(5.0, 0.0),
+                p(up, 0.0),
+                p(0.0, down),
+                p(4.0, 3.0),
+                p(0.5 * r as f64, 1.0),
+                p(1e-3 * r as f64, 2e-3),
+            ]);
+        }
+        let edges = star(&pts);
+        assert_eq!(order(&pts, &edges), plain(&pts, &edges));
+    }
+
+    #[test]
+    fn length_order_near_a_big_offset() {
+        // Lengths that differ only in the last bits of the key, at 2^30.
+        let t = 2f64.powi(30);
+        let mut pts = vec![p(t, t)];
+        for i in 0..200u64 {
+            let x = f64::from_bits((t + 5.0).to_bits() + (i % 7));
+            pts.push(p(x, t));
+            pts.push(p(t + 3.0, t + 4.0));
+            pts.push(p(t, t + (i as f64) * 0.25));
+        }
+        let edges = star(&pts);
+        assert_eq!(order(&pts, &edges), plain(&pts, &edges));
+    }
+
+    #[test]
+    fn length_order_tiny_and_subnormal_lengths() {
+        let mut pts = vec![p(0.0, 0.0)];
+        for i in 0..100 {
+            pts.push(p(f64::from_bits(1 + i % 5), 0.0));
+            pts.push(p(1e-160 * i as f64, 1e-160));
+            pts.push(p(0.0, 2f64.powi(-520 - i as i32)));
+        }
+        let edges = star(&pts);
+        assert_eq!(order(&pts, &edges), plain(&pts, &edges));
+    }
+
+    #[test]
+    fn certainly_shorter_is_never_wrong_on_exact_ties() {
+        let o = p(0.0, 0.0);
+        let (a, b) = (p(3.0, 4.0), p(5.0, 0.0));
+        assert!(!certainly_shorter(key(o, a), key(o, b)));
+        assert!(!certainly_shorter(key(o, b), key(o, a)));
+        assert!(certainly_shorter(key(o, p(1.0, 0.0)), key(o, p(1.0, 1e-7))));
+    }
+
+    #[test]
+    fn sort_by_smaller_end_orders_and_keeps_flags() {
+        let got = sort_by_smaller_end(
+            5,
+            [
+                ((4, 0), 1u8),
+                ((1, 3), 2),
+                ((0, 2), 3),
+                ((3, 0), 0),
+                ((2, 1), 9),
+            ]
+            .into_iter(),
+        );
+        assert_eq!(
+            got,
+            vec![
+                ((0, 2), 3),
+                ((0, 3), 0),
+                ((0, 4), 1),
+                ((1, 2), 9),
+                ((1, 3), 2)
+            ]
+        );
+    }
+}
