@@ -296,13 +296,23 @@ pub fn in_circle_error_free(a: Point, b: Point, c: Point, d: Point) -> Option<Or
 /// The four points are distinct (lune merges duplicates before triangulating).
 pub fn in_circle_perturbed(a: Point, b: Point, c: Point, d: Point) -> CircleSide {
     match in_circle(a, b, c, d) {
-        CircleSide::On => {}
-        side => return side,
+        CircleSide::On => perturbed_tie(a, b, c, d),
+        side => side,
     }
-    // Indices 0..4 for a, b, c, d; order them by decreasing perturbation.
+}
+
+/// The tie-break of [`in_circle_perturbed`], out of line (it runs on exact ties only).
+#[inline(never)]
+fn perturbed_tie(a: Point, b: Point, c: Point, d: Point) -> CircleSide {
+    // Indices 0..4 for a, b, c, d, ordered by decreasing perturbation with a
+    // five-comparator sorting network (Knuth, TAOCP 3, §5.3.4).
     let pts = [a, b, c, d];
     let mut order = [0usize, 1, 2, 3];
-    order.sort_unstable_by(|&i, &j| lexicographic(pts[j], pts[i]));
+    for (i, j) in [(0, 1), (2, 3), (0, 2), (1, 3), (1, 2)] {
+        if lexicographic(pts[order[i]], pts[order[j]]) == Ordering::Less {
+            order.swap(i, j);
+        }
+    }
     for &i in &order {
         // Cofactor of the lifted coordinate of point i, with its sign (-1)^i.
         let (o, negate) = match i {
@@ -375,6 +385,42 @@ mod tests {
         assert_ne!(a, CircleSide::On);
         assert_ne!(b, CircleSide::On);
         assert_ne!(a, b, "exactly one diagonal of the square must be legal");
+    }
+
+    /// The sorting network orders every permutation of four distinct points:
+    /// the perturbed answer changes sign with each transposition.
+    #[test]
+    fn perturbed_is_alternating_for_all_24_orders_of_a_square() {
+        let pts = [p(0., 0.), p(1., 0.), p(1., 1.), p(0., 1.)];
+        let base = in_circle_perturbed(pts[0], pts[1], pts[2], pts[3]);
+        let mut perm = [0usize, 1, 2, 3];
+        // Heap's algorithm: each step is one transposition.
+        let mut c = [0usize; 4];
+        let mut parity = false;
+        let mut i = 1;
+        while i < 4 {
+            if c[i] < i {
+                let k = if i % 2 == 0 { 0 } else { c[i] };
+                perm.swap(k, i);
+                parity = !parity;
+                let s = in_circle_perturbed(pts[perm[0]], pts[perm[1]], pts[perm[2]], pts[perm[3]]);
+                let want = if parity {
+                    match base {
+                        CircleSide::Inside => CircleSide::Outside,
+                        CircleSide::Outside => CircleSide::Inside,
+                        CircleSide::On => CircleSide::On,
+                    }
+                } else {
+                    base
+                };
+                assert_eq!(s, want, "{perm:?}");
+                c[i] += 1;
+                i = 1;
+            } else {
+                c[i] = 0;
+                i += 1;
+            }
+        }
     }
 
     /// The perturbed answer is the same for every rotation of the ccw triple

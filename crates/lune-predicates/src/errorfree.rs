@@ -12,7 +12,7 @@
 //! # The argument (a fixed-point view of the evaluation)
 //! Call a pair of integers `[lo, hi)` a *span*; a real `v` *lies in* it if
 //! `v` is an integer multiple of `2^lo` and `|v| < 2^hi` (zero lies in every
-//! span). For a non-zero finite `f64` `x`, [`Span::of`] gives the exponent of
+//! span). For a non-zero finite `f64` `x`, `Span::of` gives the exponent of
 //! its lowest set bit and the least `hi` with `|x| < 2^hi`. Spans propagate
 //! through exact arithmetic:
 //!
@@ -26,7 +26,7 @@
 //!
 //! **Theorem.** Evaluate a polynomial in `f64` as an expression tree whose
 //! leaves are exact (input values, or differences `a - b` whose
-//! [`two_diff`] tail is zero), and give every node the span computed from
+//! `two_diff` tail is zero), and give every node the span computed from
 //! the leaves' spans by the rules above. If every node's span fits, every
 //! operation of the evaluation is exact, and the computed value equals the
 //! exact value of the polynomial. *Proof*, by induction from the leaves: an
@@ -151,7 +151,7 @@ impl Proof {
     }
 
     /// The difference `a - b` as a leaf: its value, recorded exact iff the
-    /// [`two_diff`] tail is zero.
+    /// `two_diff` tail is zero.
     #[inline]
     pub(crate) fn diff(&mut self, a: f64, b: f64) -> f64 {
         let (x, tail) = two_diff(a, b);
@@ -191,7 +191,7 @@ impl Proof {
     }
 
     /// Requires a value computed elsewhere (for instance `β - 1`) to be exact:
-    /// `x = fl(a + b)` with a zero [`crate::expansion::two_sum`] tail.
+    /// `x = fl(a + b)` with a zero `two_sum` tail.
     #[inline]
     pub(crate) fn exact_sum(&mut self, a: f64, b: f64, x: f64) {
         let b_virtual = x - a;

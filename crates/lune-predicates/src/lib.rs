@@ -27,8 +27,12 @@
 //! predicate (no overflow, no harmful underflow of any intermediate); see
 //! [`domain`] for the range and for the exact power-of-two rescaling that
 //! brings a point set into it ([`domain::MAX_DEGREE`] covers every predicate).
-//! [`stages`] exposes the filter and the exact stage of each derived
-//! predicate separately, for measurements.
+//! Between the filter and the exact stage, every predicate runs the
+//! *error-free stage* of [`errorfree`]: a proof, in a few integer operations
+//! on exponents, that the `f64` evaluation made no rounding error at all,
+//! which resolves the exact ties of grids and integer input without any
+//! expansion arithmetic. [`stages`] exposes the filter, the error-free and
+//! the exact stage of each predicate separately, for measurements.
 //!
 //! See `docs/predicates.md` for each predicate's polynomial, degree, filter
 //! bound derivation and degenerate cases.
@@ -47,7 +51,7 @@ mod circumradius;
 mod disk;
 mod distance;
 pub mod domain;
-mod errorfree;
+pub mod errorfree;
 mod expansion;
 mod point;
 pub mod stages;
