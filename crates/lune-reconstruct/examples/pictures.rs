@@ -1,6 +1,7 @@
 //! Draws the pictures of `docs/reconstruction.md`: CR's failures on the
-//! with-truth data and synthetic curves, CRWN on noise, and CR on point sets
-//! without truth.
+//! with-truth data and synthetic curves, CRWN on noise, CR on point sets
+//! without truth, lune's `curve` and RNG on the shapes with corners, and
+//! `curve-noisy` on thesis-style noise.
 //!
 //! ```text
 //! cargo run --profile test -p lune-reconstruct --example pictures -- docs/reconstruction
@@ -10,6 +11,7 @@ use std::path::Path;
 
 use lune_reconstruct::cr::{cr_points, HullPolicy};
 use lune_reconstruct::crwn::{crwn, CrwnParams};
+use lune_reconstruct::curve::{curve_noisy, curve_points};
 use lune_reconstruct::experiment::{read_points_lenient, svg_reconstruction};
 use lune_reconstruct::sample::{Noise, NoiseKind, Shape};
 
@@ -95,6 +97,55 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     fs::write(
         out.join("crwn-blob.svg"),
         svg_reconstruction(&o.filtered.points, &o.cr.edges, None, &title),
+    )?;
+    // Sharp corners (piecewise sample, spacing 0.3 x the shortest side): lune's curve and the RNG.
+    for name in Shape::with_corners() {
+        let p = Shape::named(name)?.prepare();
+        let s = p.piecewise(0.3 * p.shortest_piece(), 0.3, 1)?;
+        let e = curve_points(&s.points)?;
+        let title = format!("curve on {name}, piecewise 0.3, {} points", s.points.len());
+        fs::write(
+            out.join(format!("curve-{name}.svg")),
+            svg_reconstruction(&s.points, &e, Some(&s.edges), &title),
+        )?;
+        let t = lune_delaunay::triangulate(&s.points, lune_delaunay::Algorithm::default())?;
+        let rng: Vec<(usize, usize)> = lune_graphs::rng(&t)
+            .edges()
+            .iter()
+            .map(|&(a, b)| (a as usize, b as usize))
+            .collect();
+        let title = format!("RNG on {name}, piecewise 0.3, {} points", s.points.len());
+        fs::write(
+            out.join(format!("rng-{name}.svg")),
+            svg_reconstruction(&s.points, &rng, Some(&s.edges), &title),
+        )?;
+    }
+    // curve-noisy on thesis-style noise (3 points per sample in the disk of radius 0.1 lfs).
+    let p = Shape::named("blob")?.prepare();
+    let r = p.adaptive(0.2, 0.3, 2)?;
+    let noise = Noise {
+        factor: 0.1,
+        per_sample: 3,
+        kind: NoiseKind::Disk,
+        outliers: 0,
+    };
+    let s = p.noisy(&r, &noise, 2)?;
+    let (q, e) = curve_noisy(&s.points)?;
+    let title = format!(
+        "curve-noisy on a blob, eps 0.2, 3 points per sample: {} -> {} points, {} edges",
+        s.points.len(),
+        q.len(),
+        e.len()
+    );
+    fs::write(
+        out.join("curve-noisy-blob.svg"),
+        svg_reconstruction(&q, &e, None, &title),
+    )?;
+    let e0 = curve_points(&s.points)?;
+    let title = format!("curve (no denoising) on the same {} points", s.points.len());
+    fs::write(
+        out.join("curve-blob-thesis-noise.svg"),
+        svg_reconstruction(&s.points, &e0, None, &title),
     )?;
     // Without truth.
     for f in [

@@ -1,6 +1,7 @@
 //! lune's own curve reconstruction: the conservative crust with three local,
 //! exact repairs (degree cap, long-edge cut, end matching), and a noisy
-//! variant that smooths the result (Taubin's lambda|mu pair).
+//! variant that first denoises the sample (moving-least-squares projection
+//! over EMST neighbourhoods, then thinning; [`denoise`]).
 //!
 //! # Method
 //! 1. **Base**: the conservative crust ([`lune_graphs::conservative_crust`],
@@ -42,7 +43,8 @@
 //! coordinates (scaled by powers of two, exact barring overflow); the only
 //! inexact ingredient is the conservative crust's use of computed
 //! circumcentres (see its docs). [`curve_noisy`] outputs new, inexact
-//! (smoothed) points.
+//! (projected and merged) points; its reconstruction step makes the same
+//! exact decisions on those points.
 //!
 //! # What it still gets wrong
 //! A gap between two curve ends shorter than [`RATIO`] times the local
@@ -54,22 +56,20 @@
 //! T. K. Dey, K. Mehlhorn and E. A. Ramos, "Curve reconstruction:
 //! connecting dots with good reason", CGTA 15(4), 2000. T. K. Dey and
 //! P. Kumar, "A simple provable algorithm for curve reconstruction", SODA
-//! 1999 (half-neighbours).
+//! 1999 (half-neighbours). I.-K. Lee, "Curve reconstruction from
+//! unorganized points", Computer Aided Geometric Design 17(2):161–177,
+//! 2000 (moving least squares over EMST neighbourhoods).
 
 use core::cmp::Ordering;
 
 use lune_delaunay::{triangulate, Algorithm, Triangulation, VertexId};
-use lune_predicates::{angle_sign, compare_distance, compare_lengths, Point};
+use lune_predicates::{angle_sign, compare_distance, compare_distance_to, compare_lengths, Point};
 
 use crate::sample::Edge;
 
 /// The long-edge ratio of steps 3 and 4 (a power of two, so the scaled
 /// comparison is exact).
 pub const RATIO: f64 = 4.0;
-
-/// Taubin's smoothing weights `(lambda, mu)` of [`curve_noisy`] (G. Taubin, "A signal
-/// processing approach to fair surface design", SIGGRAPH 1995).
-pub const TAUBIN: (f64, f64) = (0.5, -0.53);
 
 /// The ratio of the end-matching test of step 4 (a power of two).
 pub const MATCH_RATIO: f64 = 1.0;
@@ -244,39 +244,351 @@ pub fn curve_points(points: &[Point]) -> Result<Vec<Edge>, CurveError> {
     Ok(curve(&t))
 }
 
-/// Noisy samples: [`curve`], then one Taubin smoothing pair along the
-/// result ([`TAUBIN`]): every vertex `p` of degree 2 with neighbours `a`, `b`
-/// moves to `p + w ((a + b)/2 - p)`, first with `w = 0.5` (shrinks), then,
-/// on the moved points, with `w = -0.53` (inflates back, so convex parts do
-/// not shrink); ends and isolated points stay. Returns the new
-/// points (same indexing as the input; inexact constructions) and the
-/// edges of [`curve`].
+/// Smallest neighbourhood of the projection of [`denoise`] (`p` and 4
+/// others: enough for a quadratic fit with residual).
+pub const MIN_NEIGHBOURS: usize = 5;
+
+/// Largest neighbourhood of the projection of [`denoise`].
+pub const MAX_NEIGHBOURS: usize = 32;
+
+/// Elongation of a neighbourhood at which its growth stops (Lee's
+/// correlation criterion, as an eigenvalue ratio): the region grows from
+/// [`MIN_NEIGHBOURS`] points until the smaller eigenvalue of its covariance
+/// is at most `ELONGATION` times the larger one (the points then look like a
+/// piece of curve, not a blob of noise), or [`MAX_NEIGHBOURS`] is reached.
+pub const ELONGATION: f64 = 1.0 / 16.0;
+
+/// Thinning radius of [`denoise`], in units of the point's own fit residual:
+/// a projected point is merged into an already kept point of its
+/// neighbourhood that lies within `THIN * sigma` of it.
+pub const THIN: f64 = 6.0;
+
+/// Rounds of the projection (Lee's refining iteration): each round fits the
+/// points moved by the previous one, over the same neighbourhoods. One
+/// round: a second one lowered the noisy medians slightly but broke
+/// thesis-style samples into more pieces (see `docs/reconstruction.md`).
+pub const ROUNDS: usize = 1;
+
+/// The result of [`denoise`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Denoised {
+    /// The kept, projected points (new points: inexact constructions).
+    pub points: Vec<Point>,
+    /// For each kept point, the input index it was projected from.
+    pub source: Vec<usize>,
+    /// For each kept point, the weighted RMS residual `sigma` of its last
+    /// fit (an estimate of the local noise level).
+    pub residual: Vec<f64>,
+}
+
+/// The `k` points nearest to `p` reached by a best-first search from `p` over
+/// the graph `adj` (Euclidean distance to `p` as the key; `p` first).
+fn region(pts: &[Point], adj: &[Vec<u32>], p: usize, k: usize, out: &mut Vec<u32>) {
+    use std::collections::BinaryHeap;
+    out.clear();
+    let d2 = |q: usize| {
+        let (dx, dy) = (pts[q].x - pts[p].x, pts[q].y - pts[p].y);
+        dx * dx + dy * dy
+    };
+    // Max-heap on the negated key; ties by index for determinism.
+    let mut heap: BinaryHeap<(core::cmp::Reverse<u64>, core::cmp::Reverse<u32>)> =
+        BinaryHeap::new();
+    let mut seen: Vec<u32> = vec![p as u32];
+    heap.push((core::cmp::Reverse(0), core::cmp::Reverse(p as u32)));
+    while let Some((_, core::cmp::Reverse(q))) = heap.pop() {
+        out.push(q);
+        if out.len() == k {
+            break;
+        }
+        for &r in &adj[q as usize] {
+            if !seen.contains(&r) {
+                seen.push(r);
+                // Non-negative f64 order is the order of its bits.
+                heap.push((
+                    core::cmp::Reverse(d2(r as usize).to_bits()),
+                    core::cmp::Reverse(r),
+                ));
+            }
+        }
+    }
+}
+
+/// The length of the shortest prefix of `nb` (at least [`MIN_NEIGHBOURS`])
+/// whose covariance has eigenvalue ratio `<=` [`ELONGATION`]; when none has,
+/// the prefix with the smallest ratio (the most curve-like; growing further
+/// only adds curvature).
+fn elongated_prefix(pts: &[Point], p: usize, nb: &[u32]) -> usize {
+    let o = pts[p];
+    let (mut sx, mut sy, mut sxx, mut sxy, mut syy) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    let mut best = (f64::INFINITY, nb.len());
+    for (i, &q) in nb.iter().enumerate() {
+        let (x, y) = (pts[q as usize].x - o.x, pts[q as usize].y - o.y);
+        sx += x;
+        sy += y;
+        sxx += x * x;
+        sxy += x * y;
+        syy += y * y;
+        let k = (i + 1) as f64;
+        if i + 1 >= MIN_NEIGHBOURS {
+            let (cxx, cxy, cyy) = (
+                sxx / k - (sx / k).powi(2),
+                sxy / k - sx * sy / (k * k),
+                syy / k - (sy / k).powi(2),
+            );
+            let tr = cxx + cyy;
+            let disc = (0.25 * (cxx - cyy).powi(2) + cxy * cxy).sqrt();
+            let (l1, l2) = (0.5 * tr + disc, 0.5 * tr - disc);
+            if l2 <= ELONGATION * l1 {
+                return i + 1;
+            }
+            let r = l2 / l1;
+            if r < best.0 {
+                best = (r, i + 1);
+            }
+        }
+    }
+    best.1
+}
+
+/// Moving-least-squares projection of `pts[p]` onto the quadratic fitted to
+/// the points `nb` (Lee 2000): weighted principal line through `nb`
+/// (Gaussian weights `exp(-d^2/H^2)`, `H` = distance to the farthest of
+/// `nb`), then `y = a + b x + c x^2` fitted in the frame of that line with
+/// its origin at the foot of `p`; `p` moves to `(0, a)`. Returns the new
+/// point and the weighted RMS residual of the quadratic fit.
+fn project(pts: &[Point], p: usize, nb: &[u32]) -> (Point, f64) {
+    let o = pts[p];
+    let d2 = |q: Point| (q.x - o.x) * (q.x - o.x) + (q.y - o.y) * (q.y - o.y);
+    let h2 = nb.iter().map(|&q| d2(pts[q as usize])).fold(0.0, f64::max);
+    if nb.len() < MIN_NEIGHBOURS || h2 <= 0.0 || !h2.is_finite() {
+        return (o, 0.0);
+    }
+    // Work relative to p (smaller rounding for large coordinates).
+    let w: Vec<(f64, f64, f64)> = nb
+        .iter()
+        .map(|&q| {
+            let q = pts[q as usize];
+            ((-d2(q) / h2).exp(), q.x - o.x, q.y - o.y)
+        })
+        .collect();
+    let sw: f64 = w.iter().map(|t| t.0).sum();
+    let mx = w.iter().map(|t| t.0 * t.1).sum::<f64>() / sw;
+    let my = w.iter().map(|t| t.0 * t.2).sum::<f64>() / sw;
+    let (mut cxx, mut cxy, mut cyy) = (0.0, 0.0, 0.0);
+    for &(wi, x, y) in &w {
+        let (x, y) = (x - mx, y - my);
+        cxx += wi * x * x;
+        cxy += wi * x * y;
+        cyy += wi * y * y;
+    }
+    let th = 0.5 * (2.0 * cxy).atan2(cxx - cyy);
+    let (sn, cs) = th.sin_cos();
+    // Foot of p on the line: origin of the local frame (tangent t, normal n).
+    let s0 = -mx * cs - my * sn;
+    let (fx, fy) = (mx + s0 * cs, my + s0 * sn);
+    // Weighted least squares y = a + b x + c x^2 (normal equations).
+    let mut m = [[0.0f64; 4]; 3];
+    for &(wi, x, y) in &w {
+        let (dx, dy) = (x - fx, y - fy);
+        let u = dx * cs + dy * sn;
+        let v = -dx * sn + dy * cs;
+        let basis = [1.0, u, u * u];
+        for r in 0..3 {
+            for c in 0..3 {
+                m[r][c] += wi * basis[r] * basis[c];
+            }
+            m[r][3] += wi * basis[r] * v;
+        }
+    }
+    let coef = solve3(m).unwrap_or([
+        0.0, 0.0, 0.0, // the line itself
+    ]);
+    let mut res = 0.0;
+    for &(wi, x, y) in &w {
+        let (dx, dy) = (x - fx, y - fy);
+        let u = dx * cs + dy * sn;
+        let v = -dx * sn + dy * cs;
+        let e = v - (coef[0] + coef[1] * u + coef[2] * u * u);
+        res += wi * e * e;
+    }
+    let a = coef[0];
+    let np = Point::new(o.x + fx - a * sn, o.y + fy + a * cs);
+    if np.x.is_finite() && np.y.is_finite() {
+        (np, (res / sw).sqrt())
+    } else {
+        (o, 0.0)
+    }
+}
+
+/// Solves the 3x3 system `[A | b]` by Gaussian elimination with partial
+/// pivoting; `None` when it is (numerically) singular.
+fn solve3(mut m: [[f64; 4]; 3]) -> Option<[f64; 3]> {
+    let scale = m
+        .iter()
+        .flat_map(|r| r[..3].iter())
+        .fold(0.0f64, |a, &v| a.max(v.abs()));
+    if !(scale > 0.0 && scale.is_finite()) {
+        return None;
+    }
+    for c in 0..3 {
+        let piv = (c..3).max_by(|&a, &b| m[a][c].abs().total_cmp(&m[b][c].abs()))?;
+        if m[piv][c].abs() <= 1e-12 * scale {
+            return None;
+        }
+        m.swap(c, piv);
+        let pivot = m[c];
+        for (r, row) in m.iter_mut().enumerate() {
+            if r != c {
+                let f = row[c] / pivot[c];
+                for (x, &y) in row.iter_mut().zip(&pivot).skip(c) {
+                    *x -= f * y;
+                }
+            }
+        }
+    }
+    Some([m[0][3] / m[0][0], m[1][3] / m[1][1], m[2][3] / m[2][2]])
+}
+
+/// Denoising for noisy samples: moving-least-squares projection, then
+/// thinning (I.-K. Lee, "Curve reconstruction from unorganized points",
+/// CAGD 17(2):161–177, 2000, with lune's own thinning rule).
+///
+/// 1. **Neighbourhood** (Lee's region expansion over the EMST): for each
+///    distinct point `p`, the points nearest to `p` reached by a
+///    best-first search from `p` along EMST edges, grown from
+///    [`MIN_NEIGHBOURS`] until they are elongated ([`ELONGATION`]) or
+///    [`MAX_NEIGHBOURS`] are reached. Following the tree
+///    keeps points across a thin part (another branch of the curve) out of
+///    `p`'s fit unless the tree itself crosses there.
+/// 2. **Projection** ([`ROUNDS`] rounds, Lee's refining iteration): `p`
+///    moves onto the weighted quadratic fitted to its neighbourhood in the
+///    frame of the weighted principal line (see the source of `project`);
+///    the second round fits the moved points. A point whose neighbourhood
+///    is exactly collinear with it (exact [`lune_predicates::orient2d`]) is
+///    already on its fit and does not move.
+/// 3. **Thinning**: points in order of increasing residual `sigma` (ties by
+///    index) are kept unless an already kept point of their neighbourhood
+///    lies strictly within `THIN * sigma` of them (exact
+///    [`lune_predicates::compare_distance_to`] on the projected points and
+///    the computed radius); a dropped point is merged into the first such
+///    kept point (in neighbourhood order), and each kept point is output as
+///    the mean of itself and the points merged into it. Several noisy
+///    points of one curve spot land close together after projection; the
+///    rule keeps output points farther apart than the remaining error, so
+///    that the reconstruction sees a clean-looking sample. On clean input
+///    `sigma` is tiny and nothing is merged.
+///
+/// # Complexity
+/// After the triangulation: the EMST (`O(n log n)`, Kruskal on Delaunay
+/// edges), then `O(k log k)` per point for the region and `O(k)` per fit
+/// and per thinning test: `O(n log n)` overall.
+///
+/// # Exactness
+/// The projected points and `sigma` are `f64` constructions (inexact).
+/// The neighbourhood search orders by `f64` distances (a construction
+/// choice, not a topological decision). The collinearity and thinning
+/// decisions are exact predicates on the points they are made on.
+pub fn denoise(t: &Triangulation) -> Denoised {
+    let pts = t.points();
+    let n = pts.len();
+    let mut adj: Vec<Vec<u32>> = vec![Vec::new(); n];
+    for &(a, b) in lune_graphs::emst(t).edges() {
+        adj[a as usize].push(b);
+        adj[b as usize].push(a);
+    }
+    let verts: Vec<usize> = t.vertices().map(|v| v.index()).collect();
+    let mut nbs: Vec<Vec<u32>> = vec![Vec::new(); n];
+    let mut buf = Vec::new();
+    for &p in &verts {
+        region(pts, &adj, p, MAX_NEIGHBOURS, &mut buf);
+        let k = elongated_prefix(pts, p, &buf);
+        nbs[p] = buf[..k].to_vec();
+    }
+    let mut cur: Vec<Point> = pts.to_vec();
+    let mut sigma = vec![0.0; n];
+    for _ in 0..ROUNDS {
+        let mut next = cur.clone();
+        for &p in &verts {
+            let nb = &nbs[p];
+            let collinear = nb.iter().all(|&q| {
+                nb.iter().all(|&r| {
+                    lune_predicates::orient2d(cur[p], cur[q as usize], cur[r as usize])
+                        == lune_predicates::Orientation::Collinear
+                })
+            });
+            if collinear {
+                sigma[p] = 0.0;
+                continue;
+            }
+            let (np, s) = project(&cur, p, nb);
+            next[p] = np;
+            sigma[p] = s;
+        }
+        cur = next;
+    }
+    let mut order = verts.clone();
+    order.sort_by(|&a, &b| sigma[a].total_cmp(&sigma[b]).then(a.cmp(&b)));
+    let mut kept = vec![false; n];
+    let mut out = Denoised {
+        points: Vec::new(),
+        source: Vec::new(),
+        residual: Vec::new(),
+    };
+    let mut sum: Vec<(f64, f64, f64)> = vec![(0.0, 0.0, 0.0); n];
+    for &q in &order {
+        let r = THIN * sigma[q];
+        let near = if r > 0.0 {
+            nbs[q]
+                .iter()
+                .map(|&p| p as usize)
+                .find(|&p| kept[p] && compare_distance_to(cur[q], r, cur[p]) == Ordering::Less)
+        } else {
+            None
+        };
+        match near {
+            None => {
+                kept[q] = true;
+                sum[q] = (cur[q].x, cur[q].y, 1.0);
+            }
+            Some(p) => {
+                sum[p].0 += cur[q].x;
+                sum[p].1 += cur[q].y;
+                sum[p].2 += 1.0;
+            }
+        }
+    }
+    for &p in &verts {
+        if kept[p] {
+            let c = if sum[p].2 > 1.0 {
+                Point::new(sum[p].0 / sum[p].2, sum[p].1 / sum[p].2)
+            } else {
+                cur[p]
+            };
+            out.points.push(c);
+            out.source.push(p);
+            out.residual.push(sigma[p]);
+        }
+    }
+    out
+}
+
+/// Noisy samples: [`denoise`] (moving-least-squares projection and
+/// thinning), then [`curve`] on the kept, projected points. Returns the new
+/// points (inexact constructions; see [`Denoised::source`] for where each
+/// came from, through [`denoise`]) and the edges of [`curve`] on them.
+/// Duplicates are merged first (the first occurrence stands for all); a
+/// projected point that lands on another one is merged by the second
+/// triangulation and appears in no edge.
 ///
 /// # Errors
 /// As [`curve_points`].
 pub fn curve_noisy(points: &[Point]) -> Result<(Vec<Point>, Vec<Edge>), CurveError> {
-    let edges = curve_points(points)?;
-    let mut adj: Vec<Vec<usize>> = vec![Vec::new(); points.len()];
-    for &(a, b) in &edges {
-        adj[a].push(b);
-        adj[b].push(a);
+    if points.is_empty() {
+        return Ok((Vec::new(), Vec::new()));
     }
-    // Taubin's lambda|mu pair: a shrinking step, then an inflating one.
-    let step = |src: &[Point], w: f64| -> Vec<Point> {
-        src.iter()
-            .enumerate()
-            .map(|(i, &p)| match adj[i][..] {
-                [a, b] => {
-                    let (a, b) = (src[a], src[b]);
-                    Point::new(
-                        p.x + w * (0.5 * (a.x + b.x) - p.x),
-                        p.y + w * (0.5 * (a.y + b.y) - p.y),
-                    )
-                }
-                _ => p,
-            })
-            .collect()
-    };
-    let out = step(&step(points, TAUBIN.0), TAUBIN.1);
-    Ok((out, edges))
+    let t = triangulate(points, Algorithm::DivideAndConquer)
+        .map_err(|e| CurveError::Triangulation(e.to_string()))?;
+    let d = denoise(&t);
+    let edges = curve_points(&d.points)?;
+    Ok((d.points, edges))
 }

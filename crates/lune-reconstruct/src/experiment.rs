@@ -100,6 +100,8 @@ pub struct Row {
     pub eps: f64,
     /// Noise level (multiple of lfs; 0 for clean).
     pub noise: f64,
+    /// Noise points per reference sample (1 for clean and for curve-data).
+    pub per_sample: usize,
     /// Seed (0 for files).
     pub seed: u64,
     /// Algorithm name.
@@ -126,6 +128,11 @@ pub struct Config {
     /// Noise levels `D`: each sample moved along the normal by
     /// `U(-1, 1) * D * lfs` (one point per sample, so edge truth remains).
     pub noise: Vec<f64>,
+    /// Noise points per reference sample (1: the truth edges remain; more:
+    /// thesis-style noise, scored by distances and topology only).
+    pub per_sample: usize,
+    /// Direction of the noise displacement.
+    pub noise_kind: NoiseKind,
     /// Seeds per cell.
     pub seeds: u64,
     /// Algorithms.
@@ -142,6 +149,8 @@ impl Default for Config {
                 .collect(),
             eps: vec![0.1, 0.2, 0.3, 0.4, 0.5, 0.7],
             noise: vec![0.0],
+            per_sample: 1,
+            noise_kind: NoiseKind::Normal,
             seeds: 5,
             algos: Algo::all(),
         }
@@ -184,9 +193,23 @@ fn run_algo(algo: Algo, t: &Triangulation, pts: &[Point]) -> (Vec<Point>, Vec<Ed
     (p, e, start.elapsed().as_secs_f64())
 }
 
+/// The shape of the truth when there are no truth edges (several noise
+/// points per sample): the number of curve components and whether all of
+/// them are closed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Expect {
+    /// Curve components.
+    pub components: usize,
+    /// Every component is closed.
+    pub closed: bool,
+}
+
 /// Scores every algorithm on one instance (points with truth edges).
 /// `curve`, when given, is the true curve for the distance metrics
-/// (otherwise the truth polygon is).
+/// (otherwise the truth polygon is). `expect`, when given, replaces the
+/// component count and closedness read from the truth edges (for samples
+/// without edge truth); then every algorithm is scored topologically (see
+/// the module docs).
 #[allow(clippy::too_many_arguments)]
 pub fn run_instance(
     source: &str,
@@ -196,6 +219,7 @@ pub fn run_instance(
     pts: &[Point],
     truth: &[Edge],
     curve: Option<(&[Point], &[Edge])>,
+    expect: Option<Expect>,
     algos: &[Algo],
 ) -> Vec<Row> {
     let Ok(t) = triangulate(pts, DtAlgorithm::DivideAndConquer) else {
@@ -209,15 +233,23 @@ pub fn run_instance(
         .collect();
     let rng_has_truth = truth.iter().all(|e| rng.binary_search(e).is_ok());
     let truth_shape = metrics::graph_shape(pts.len(), &truth);
-    let closed = truth_shape.components > 0 && truth.len() == pts.len() - truth_shape.isolated;
+    let (truth_components, closed) = match expect {
+        Some(x) => (x.components, x.closed),
+        None => (
+            truth_shape.components,
+            truth_shape.components > 0 && truth.len() == pts.len() - truth_shape.isolated,
+        ),
+    };
     let mut rows = Vec::new();
     for &algo in algos {
         let (op, oe, time_s) = run_algo(algo, &t, pts);
         let mut eval = metrics::evaluate(&op, &oe, pts, &truth);
         let (cp, ce) = curve.unwrap_or((pts, &truth));
         eval.distances = metrics::distances(&op, &oe, cp, ce);
-        let success = match (algo, eval.edges) {
-            (Algo::Crwn(_) | Algo::CurveNoisy, _) | (_, None) => {
+        let topological = expect.is_some() || matches!(algo, Algo::Crwn(_) | Algo::CurveNoisy);
+        let success = match eval.edges {
+            Some(s) if !topological => s.exact,
+            _ => {
                 let g = eval.output;
                 let deg_ok = if closed {
                     g.degree_at_most_2 && oe.len() == op.len() - g.isolated && g.isolated == 0
@@ -225,15 +257,15 @@ pub fn run_instance(
                     g.degree_at_most_2
                 };
                 deg_ok
-                    && g.components == truth_shape.components
+                    && g.components == truth_components
                     && eval.distances.is_some_and(|d| d.hausdorff < 0.02)
             }
-            (_, Some(s)) => s.exact,
         };
         rows.push(Row {
             source: source.to_string(),
             eps,
             noise,
+            per_sample: 1,
             seed,
             algo: algo.name(),
             n: pts.len(),
@@ -265,17 +297,25 @@ pub fn run_synthetic(
     for shape in &shapes {
         let prep = shape.prepare();
         let (cp, ce) = metrics::curve_polyline(&prep.uniform(3, 0.0, 0)?.curve);
+        let expect = (config.per_sample > 1).then(|| Expect {
+            components: shape.components.len(),
+            closed: shape.components.iter().all(|c| c.is_closed()),
+        });
         for &eps in &config.eps {
             for &noise in &config.noise {
                 for seed in 0..config.seeds {
-                    let s = prep.adaptive(eps, 0.3, seed)?;
+                    let s = if shape.is_smooth() {
+                        prep.adaptive(eps, 0.3, seed)?
+                    } else {
+                        prep.piecewise(eps * prep.shortest_piece(), 0.3, seed)?
+                    };
                     let s = if noise > 0.0 {
                         prep.noisy(
                             &s,
                             &Noise {
                                 factor: noise,
-                                per_sample: 1,
-                                kind: NoiseKind::Normal,
+                                per_sample: config.per_sample,
+                                kind: config.noise_kind,
                                 outliers: 0,
                             },
                             seed,
@@ -283,6 +323,7 @@ pub fn run_synthetic(
                     } else {
                         s
                     };
+                    let start = rows.len();
                     rows.extend(run_instance(
                         &shape.name,
                         eps,
@@ -291,8 +332,13 @@ pub fn run_synthetic(
                         &s.points,
                         &s.edges,
                         Some((&cp, &ce)),
+                        if noise > 0.0 { expect } else { None },
                         &config.algos,
                     ));
+                    let per = if noise > 0.0 { config.per_sample } else { 1 };
+                    for r in &mut rows[start..] {
+                        r.per_sample = per;
+                    }
                     done += 1;
                     progress(done, total);
                 }
@@ -340,7 +386,7 @@ pub fn run_files(
                 let (name, eps, noise) = parse_instance_name(&stem);
                 let _ = name;
                 rows.extend(run_instance(
-                    &stem, eps, noise, 0, &c.points, &c.edges, None, algos,
+                    &stem, eps, noise, 0, &c.points, &c.edges, None, None, algos,
                 ));
             }
             Err(e) => errors.push(format!("{path}: {e}")),
@@ -462,6 +508,84 @@ pub fn markdown_table(rows: &[Row]) -> String {
                     of.len(),
                     f1.iter().sum::<f64>() / f1.len() as f64
                 );
+            }
+        }
+        s.push('\n');
+    }
+    s
+}
+
+/// Markdown table of the distance metrics per noise level (rows with
+/// noise > 0): for every algorithm, the median Hausdorff distance / bbox
+/// diagonal, the median number of output components, and how many
+/// instances are more than 10% worse than `reference` (by name, e.g.
+/// `crwn-finite`) on the same instance.
+pub fn noisy_summary(rows: &[Row], reference: &str) -> String {
+    let algos = algos_in(rows);
+    let mut s = String::from("| eps | noise | per sample | instances |");
+    for a in &algos {
+        let _ = write!(s, " {a} |");
+    }
+    s.push_str("\n|---|---|---|---|");
+    for _ in &algos {
+        s.push_str("---|");
+    }
+    s.push('\n');
+    let median = |mut v: Vec<f64>| -> f64 {
+        if v.is_empty() {
+            return f64::NAN;
+        }
+        v.sort_by(f64::total_cmp);
+        let m = v.len() / 2;
+        if v.len() % 2 == 1 {
+            v[m]
+        } else {
+            0.5 * (v[m - 1] + v[m])
+        }
+    };
+    let hd = |r: &Row| r.eval.distances.map_or(f64::INFINITY, |d| d.hausdorff);
+    let mut keys: Vec<(f64, f64, usize)> = Vec::new();
+    for r in rows.iter().filter(|r| r.noise > 0.0) {
+        let k = (r.eps, r.noise, r.per_sample);
+        if !keys
+            .iter()
+            .any(|x| x.0.total_cmp(&k.0).is_eq() && x.1.total_cmp(&k.1).is_eq() && x.2 == k.2)
+        {
+            keys.push(k);
+        }
+    }
+    keys.sort_by(|a, b| {
+        a.2.cmp(&b.2)
+            .then(a.1.total_cmp(&b.1))
+            .then(a.0.total_cmp(&b.0))
+    });
+    for (eps, noise, per) in keys {
+        let at: Vec<&Row> = rows
+            .iter()
+            .filter(|r| {
+                r.eps.total_cmp(&eps).is_eq()
+                    && r.noise.total_cmp(&noise).is_eq()
+                    && r.per_sample == per
+            })
+            .collect();
+        let refs: Vec<&&Row> = at.iter().filter(|r| r.algo == reference).collect();
+        let _ = write!(s, "| {eps} | {noise} | {per} | {} |", refs.len());
+        for a in &algos {
+            let of: Vec<&&Row> = at.iter().filter(|r| &r.algo == a).collect();
+            let worse = of
+                .iter()
+                .filter(|r| {
+                    refs.iter()
+                        .find(|x| x.source == r.source && x.seed == r.seed)
+                        .is_some_and(|x| hd(r) > 1.1 * hd(x))
+                })
+                .count();
+            let mh = median(of.iter().map(|r| hd(r)).collect());
+            let mc = median(of.iter().map(|r| r.eval.output.components as f64).collect());
+            if a == reference {
+                let _ = write!(s, " H {mh:.4}, comp {mc} |");
+            } else {
+                let _ = write!(s, " H {mh:.4}, comp {mc}, worse {worse}/{} |", of.len());
             }
         }
         s.push('\n');
@@ -661,7 +785,7 @@ mod tests {
             eps: vec![0.2, 0.5],
             noise: vec![0.0, 0.05],
             seeds: 2,
-            algos: Algo::all(),
+            ..Config::default()
         };
         let mut calls = 0;
         let rows = run_synthetic(&config, &mut |_, _| calls += 1).unwrap();
@@ -683,5 +807,58 @@ mod tests {
         for a in Algo::all() {
             assert_eq!(Algo::parse(&a.name()), Some(a));
         }
+    }
+
+    #[test]
+    fn corner_shapes_are_sampled_piecewise_and_scored_exactly() {
+        let config = Config {
+            shapes: vec!["square".into(), "zigzag".into()],
+            eps: vec![0.3],
+            seeds: 1,
+            algos: vec![Algo::Rng, Algo::Curve],
+            ..Config::default()
+        };
+        let rows = run_synthetic(&config, &mut |_, _| {}).unwrap();
+        assert_eq!(rows.len(), 4);
+        // The RNG holds a square's and a right-angle zigzag's truth exactly.
+        for r in rows.iter().filter(|r| r.algo == "rng") {
+            assert!(r.success && r.rng_has_truth, "{}", r.source);
+        }
+    }
+
+    #[test]
+    fn thesis_noise_rows_are_scored_topologically_with_a_summary() {
+        let config = Config {
+            shapes: vec!["circle".into()],
+            eps: vec![0.2],
+            noise: vec![0.1],
+            per_sample: 3,
+            noise_kind: NoiseKind::Disk,
+            seeds: 2,
+            algos: vec![
+                Algo::Crwn(HullPolicy::Finite),
+                Algo::Curve,
+                Algo::CurveNoisy,
+            ],
+        };
+        let rows = run_synthetic(&config, &mut |_, _| {}).unwrap();
+        assert_eq!(rows.len(), 6);
+        assert!(rows.iter().all(|r| r.per_sample == 3));
+        // curve-noisy joins the noisy circle into one component of degree 2
+        // (`curve` alone breaks it into pieces).
+        for r in rows.iter().filter(|r| r.algo == "curve-noisy") {
+            let g = r.eval.output;
+            assert!(
+                g.components == 1 && g.isolated == 0 && g.max_degree == 2,
+                "seed {}: {g:?}",
+                r.seed
+            );
+        }
+        assert!(rows
+            .iter()
+            .any(|r| r.algo == "curve" && r.eval.output.components > 1));
+        let md = noisy_summary(&rows, "crwn-finite");
+        assert_eq!(md.lines().count(), 3);
+        assert!(md.contains("worse"));
     }
 }

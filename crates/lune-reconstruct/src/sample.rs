@@ -134,6 +134,8 @@ pub enum Curve {
     },
     /// Closed polygon through the vertices (sharp corners).
     Polygon(Vec<Point>),
+    /// Open polyline through the vertices (sharp corners, two ends).
+    Polyline(Vec<Point>),
     /// Lemniscate of Gerono `(sin 2πt, sin 2πt cos 2πt)` scaled by `s`: a
     /// self-intersecting figure eight, closed.
     FigureEight {
@@ -145,12 +147,18 @@ pub enum Curve {
 impl Curve {
     /// Whether the component is closed (its last sample joins its first).
     pub fn is_closed(&self) -> bool {
-        !matches!(self, Curve::Arc { .. } | Curve::Spiral { .. })
+        !matches!(
+            self,
+            Curve::Arc { .. } | Curve::Spiral { .. } | Curve::Polyline(_)
+        )
     }
 
     /// Whether the local feature size is positive everywhere.
     pub fn is_smooth(&self) -> bool {
-        !matches!(self, Curve::Polygon(_) | Curve::FigureEight { .. })
+        !matches!(
+            self,
+            Curve::Polygon(_) | Curve::Polyline(_) | Curve::FigureEight { .. }
+        )
     }
 
     /// The point at parameter `t` in `[0, 1]` (inexact construction).
@@ -195,10 +203,28 @@ impl Curve {
                 let (a, b) = (v[i], v[(i + 1) % v.len()]);
                 Point::new(a.x + f * (b.x - a.x), a.y + f * (b.y - a.y))
             }
+            Curve::Polyline(v) => {
+                let m = (v.len() - 1).max(1) as f64;
+                let u = t.clamp(0.0, 1.0) * m;
+                let i = (u.floor() as usize).min(v.len().saturating_sub(2));
+                let f = u - i as f64;
+                let (a, b) = (v[i], v[(i + 1).min(v.len() - 1)]);
+                Point::new(a.x + f * (b.x - a.x), a.y + f * (b.y - a.y))
+            }
             Curve::FigureEight { s } => {
                 let th = TAU * t;
                 Point::new(s * th.sin(), s * th.sin() * th.cos())
             }
+        }
+    }
+
+    /// The straight pieces of a polygon or polyline, in order (`None` for a
+    /// smooth component).
+    fn pieces(&self) -> Option<Vec<(Point, Point)>> {
+        match self {
+            Curve::Polygon(v) => Some((0..v.len()).map(|i| (v[i], v[(i + 1) % v.len()])).collect()),
+            Curve::Polyline(v) => Some(v.windows(2).map(|w| (w[0], w[1])).collect()),
+            _ => None,
         }
     }
 
@@ -246,8 +272,15 @@ impl Shape {
             "annulus",
             "square",
             "star",
+            "zigzag",
             "figure-eight",
         ]
+    }
+
+    /// The shapes of the catalog with sharp corners (closed and open), sampled
+    /// by [`Prepared::piecewise`].
+    pub fn with_corners() -> &'static [&'static str] {
+        &["square", "star", "zigzag"]
     }
 
     /// The smooth closed shapes of the catalog (the ones Theorem 3.1 covers).
@@ -351,6 +384,13 @@ impl Shape {
                     .collect();
                 vec![Curve::Polygon(v)]
             }
+            // An open polyline with right-angle corners.
+            "zigzag" => vec![Curve::Polyline(vec![
+                Point::new(-1.5, -0.5),
+                Point::new(-0.5, 0.5),
+                Point::new(0.5, -0.5),
+                Point::new(1.5, 0.5),
+            ])],
             "figure-eight" => vec![Curve::FigureEight { s: 1.0 }],
             _ => return Err(SampleError::UnknownShape(name.to_string())),
         };
@@ -640,38 +680,13 @@ impl Prepared {
         }
         let mut rng = Pcg64::seed_from_u64(seed);
         let total = self.length();
-        let mut per_comp = Vec::new();
+        let mut comps = Vec::new();
         for tab in &self.comps {
             let min = if tab.curve.is_closed() { 3 } else { 2 };
-            let k = ((n as f64) * tab.length() / total).round() as usize;
-            let k = k.max(min);
-            let len = tab.length();
-            let mut us = Vec::with_capacity(k);
-            if tab.curve.is_closed() {
-                let phase: f64 = rng.random();
-                let h = len / k as f64;
-                for i in 0..k {
-                    let j = if jitter > 0.0 {
-                        jitter * (rng.random::<f64>() - 0.5)
-                    } else {
-                        0.0
-                    };
-                    us.push(((phase + i as f64 + j) * h).rem_euclid(len));
-                }
-            } else {
-                let h = len / (k - 1) as f64;
-                for i in 0..k {
-                    let j = if jitter > 0.0 && i > 0 && i + 1 < k {
-                        jitter * (rng.random::<f64>() - 0.5)
-                    } else {
-                        0.0
-                    };
-                    us.push(((i as f64 + j) * h).clamp(0.0, len));
-                }
-            }
-            per_comp.push(us);
+            let k = (((n as f64) * tab.length() / total).round() as usize).max(min);
+            comps.push(self.uniform_one(tab, k, jitter, &mut rng));
         }
-        Ok(self.assemble(&per_comp))
+        Ok(self.assemble_points(comps))
     }
 
     /// An eps-sample: along each component, the step from a sample at arc
@@ -746,17 +761,184 @@ impl Prepared {
         Ok(self.assemble(&per_comp))
     }
 
+    /// The length of the shortest straight piece of any polygon or polyline
+    /// component (the total length when there is none).
+    pub fn shortest_piece(&self) -> f64 {
+        let m = self
+            .comps
+            .iter()
+            .filter_map(|t| t.curve.pieces())
+            .flatten()
+            .map(|(a, b)| (b.x - a.x).hypot(b.y - a.y))
+            .fold(f64::INFINITY, f64::min);
+        if m.is_finite() {
+            m
+        } else {
+            self.length()
+        }
+    }
+
+    /// A sample of a shape with sharp corners, at arc-length spacing at most
+    /// `spacing`: every corner (vertex of a polygon or polyline) is a sample;
+    /// each straight piece of length `L` gets `k = ceil(L / spacing)` equal
+    /// steps, and each sample inside a piece is moved by up to `jitter / 2`
+    /// of a step (the corners never move). A smooth component gets
+    /// `ceil(length / spacing)` points evenly spaced in arc length (at least
+    /// 3 closed, 2 open), as [`Prepared::uniform`] does. This is a uniform
+    /// sample per piece, not an eps-sample: the local feature size of a
+    /// polygon vanishes at its corners, so no finite eps-sample exists
+    /// there.
+    ///
+    /// # Errors
+    /// [`SampleError::BadParameter`] for a spacing that is not positive and
+    /// finite or a jitter outside `[0, 1)`; [`SampleError::TooManyPoints`]
+    /// beyond 20 million points.
+    pub fn piecewise(&self, spacing: f64, jitter: f64, seed: u64) -> Result<Sample, SampleError> {
+        if !(spacing > 0.0 && spacing.is_finite()) {
+            return Err(SampleError::BadParameter(
+                "spacing must be positive and finite",
+            ));
+        }
+        if !(0.0..1.0).contains(&jitter) {
+            return Err(SampleError::BadParameter("jitter must be in [0, 1)"));
+        }
+        const LIMIT: usize = 20_000_000;
+        let total: f64 = self
+            .comps
+            .iter()
+            .map(|t| match t.curve.pieces() {
+                Some(p) => p
+                    .iter()
+                    .map(|(a, b)| ((b.x - a.x).hypot(b.y - a.y) / spacing).ceil())
+                    .sum(),
+                None => (t.length() / spacing).ceil(),
+            })
+            .sum();
+        if total.is_nan() || total > LIMIT as f64 {
+            return Err(SampleError::TooManyPoints(LIMIT));
+        }
+        let mut rng = Pcg64::seed_from_u64(seed);
+        let mut comps = Vec::new();
+        for tab in &self.comps {
+            let Some(pieces) = tab.curve.pieces() else {
+                let closed = tab.curve.is_closed();
+                let k = ((tab.length() / spacing).ceil() as usize).max(if closed { 3 } else { 2 });
+                let s = self.uniform_one(tab, k, jitter, &mut rng);
+                comps.push(s);
+                continue;
+            };
+            let true_len: f64 = pieces
+                .iter()
+                .map(|(a, b)| (b.x - a.x).hypot(b.y - a.y))
+                .sum();
+            let scale = if true_len > 0.0 {
+                tab.length() / true_len
+            } else {
+                0.0
+            };
+            let mut pts = Vec::new();
+            let mut lfs = Vec::new();
+            let mut u0 = 0.0;
+            for &(a, b) in &pieces {
+                let l = (b.x - a.x).hypot(b.y - a.y);
+                let k = ((l / spacing).ceil() as usize).max(1);
+                for j in 0..k {
+                    let f = if j == 0 {
+                        0.0
+                    } else if jitter > 0.0 {
+                        (j as f64 + jitter * (rng.random::<f64>() - 0.5)) / k as f64
+                    } else {
+                        j as f64 / k as f64
+                    };
+                    pts.push(if j == 0 {
+                        a
+                    } else {
+                        Point::new(a.x + f * (b.x - a.x), a.y + f * (b.y - a.y))
+                    });
+                    lfs.push(tab.lfs_at((u0 + f * l) * scale));
+                }
+                u0 += l;
+            }
+            if !tab.curve.is_closed() {
+                if let Some(&(_, b)) = pieces.last() {
+                    pts.push(b);
+                    lfs.push(tab.lfs_at(tab.length()));
+                }
+            }
+            comps.push((pts, lfs));
+        }
+        Ok(self.assemble_points(comps))
+    }
+
+    /// `k` points of one smooth component evenly spaced in arc length, as
+    /// [`Prepared::uniform`] places them.
+    fn uniform_one(
+        &self,
+        tab: &Table,
+        k: usize,
+        jitter: f64,
+        rng: &mut Pcg64,
+    ) -> (Vec<Point>, Vec<f64>) {
+        let len = tab.length();
+        let mut us = Vec::with_capacity(k);
+        if tab.curve.is_closed() {
+            let phase: f64 = rng.random();
+            let h = len / k as f64;
+            for i in 0..k {
+                let j = if jitter > 0.0 {
+                    jitter * (rng.random::<f64>() - 0.5)
+                } else {
+                    0.0
+                };
+                us.push(((phase + i as f64 + j) * h).rem_euclid(len));
+            }
+        } else {
+            let h = len / (k - 1) as f64;
+            for i in 0..k {
+                let j = if jitter > 0.0 && i > 0 && i + 1 < k {
+                    jitter * (rng.random::<f64>() - 0.5)
+                } else {
+                    0.0
+                };
+                us.push(((i as f64 + j) * h).clamp(0.0, len));
+            }
+        }
+        let pts = us
+            .iter()
+            .map(|&u| tab.curve.eval(tab.param_at(u)))
+            .collect();
+        let lfs = us.iter().map(|&u| tab.lfs_at(u)).collect();
+        (pts, lfs)
+    }
+
     fn assemble(&self, per_comp: &[Vec<f64>]) -> Sample {
+        let comps = self
+            .comps
+            .iter()
+            .zip(per_comp)
+            .map(|(tab, us)| {
+                (
+                    us.iter()
+                        .map(|&u| tab.curve.eval(tab.param_at(u)))
+                        .collect(),
+                    us.iter().map(|&u| tab.lfs_at(u)).collect(),
+                )
+            })
+            .collect();
+        self.assemble_points(comps)
+    }
+
+    /// A sample from the points (and their lfs) of each component, in curve
+    /// order: consecutive points are joined, closed components wrap.
+    fn assemble_points(&self, per_comp: Vec<(Vec<Point>, Vec<f64>)>) -> Sample {
         let mut points = Vec::new();
         let mut edges = Vec::new();
         let mut ranges = Vec::new();
         let mut lfs = Vec::new();
-        for (tab, us) in self.comps.iter().zip(per_comp) {
+        for (tab, (p, f)) in self.comps.iter().zip(per_comp) {
             let b = points.len();
-            for &u in us {
-                points.push(tab.curve.eval(tab.param_at(u)));
-                lfs.push(tab.lfs_at(u));
-            }
+            points.extend(p);
+            lfs.extend(f);
             let e = points.len();
             for i in b..e.saturating_sub(1) {
                 edges.push((i, i + 1));
@@ -1157,6 +1339,54 @@ mod tests {
         let a = p.adaptive(0.4, 0.0, 1).unwrap().points.len();
         let b = p.adaptive(0.1, 0.0, 1).unwrap().points.len();
         assert!(b > 3 * a, "{a} {b}");
+    }
+
+    #[test]
+    fn piecewise_samples_every_corner_and_respects_the_spacing() {
+        for name in Shape::with_corners() {
+            let shape = Shape::named(name).unwrap();
+            let p = shape.prepare();
+            let h = 0.3 * p.shortest_piece();
+            let s = p.piecewise(h, 0.3, 4).unwrap();
+            let (Curve::Polygon(v) | Curve::Polyline(v)) = &shape.components[0] else {
+                panic!("{name} has no corners");
+            };
+            for c in v {
+                assert!(s.points.contains(c), "{name}: corner {c:?} not sampled");
+            }
+            let closed = shape.components[0].is_closed();
+            let n = s.points.len();
+            assert_eq!(s.edges.len(), if closed { n } else { n - 1 }, "{name}");
+            // Consecutive samples at most (1 + jitter/2) * spacing apart.
+            for &(a, b) in &s.edges {
+                let (pa, pb) = (s.points[a], s.points[b]);
+                assert!(
+                    (pb.x - pa.x).hypot(pb.y - pa.y) <= 1.15 * h,
+                    "{name} {a}-{b}"
+                );
+            }
+            if !closed {
+                assert_eq!(s.points[0], v[0]);
+                assert_eq!(s.points[n - 1], *v.last().unwrap());
+            }
+            assert_eq!(
+                p.piecewise(h, 0.3, 4).unwrap(),
+                s,
+                "{name}: not deterministic"
+            );
+        }
+    }
+
+    #[test]
+    fn piecewise_rejects_bad_parameters_and_samples_smooth_shapes_evenly() {
+        let p = Shape::named("circle").unwrap().prepare();
+        assert!(p.piecewise(0.0, 0.0, 0).is_err());
+        assert!(p.piecewise(f64::NAN, 0.0, 0).is_err());
+        assert!(p.piecewise(0.1, 1.0, 0).is_err());
+        assert!(p.piecewise(1e-12, 0.0, 0).is_err());
+        let s = p.piecewise(TAU / 20.0, 0.0, 0).unwrap();
+        assert_eq!(s.points.len(), 20);
+        assert_eq!(p.shortest_piece(), p.length());
     }
 
     #[test]

@@ -8,8 +8,8 @@ use core::cmp::Ordering;
 
 use lune_delaunay::{triangulate, Algorithm, Point, VertexId};
 use lune_oracle::predicates::{dist2_q, dot_q, point_q, sign, PointQ};
-use lune_reconstruct::curve::{curve, curve_noisy, curve_points, MATCH_RATIO, RATIO};
-use lune_reconstruct::metrics::normalize;
+use lune_reconstruct::curve::{curve, curve_noisy, curve_points, denoise, MATCH_RATIO, RATIO};
+use lune_reconstruct::metrics::{graph_shape, normalize};
 use lune_reconstruct::{Noise, NoiseKind, Shape};
 use num_rational::BigRational;
 use proptest::prelude::*;
@@ -124,51 +124,140 @@ fn the_long_edge_between_two_open_curves_is_cut() {
     assert_eq!(e.len(), 18);
 }
 
-#[test]
-fn curve_noisy_keeps_the_edges_and_reduces_the_noise_on_a_circle() {
-    let prep = Shape::named("circle").unwrap().prepare();
-    let clean = prep.adaptive(0.2, 0.3, 1).unwrap();
-    let radius =
-        clean.points.iter().map(|p| p.x.hypot(p.y)).sum::<f64>() / clean.points.len() as f64;
+fn noisy(
+    name: &str,
+    eps: f64,
+    d: f64,
+    per: usize,
+    kind: NoiseKind,
+    seed: u64,
+) -> lune_reconstruct::Sample {
+    let prep = Shape::named(name).unwrap().prepare();
+    let clean = prep.adaptive(eps, 0.3, seed).unwrap();
     let noise = Noise {
-        factor: 0.1,
-        per_sample: 1,
-        kind: NoiseKind::Normal,
+        factor: d,
+        per_sample: per,
+        kind,
         outliers: 0,
     };
-    let s = prep.noisy(&clean, &noise, 1).unwrap();
-    let (p, e) = curve_noisy(&s.points).unwrap();
-    assert_eq!(e, curve_points(&s.points).unwrap());
-    assert_eq!(p.len(), s.points.len());
-    let rms = |v: &[Point]| {
-        (v.iter()
-            .map(|q| (q.x.hypot(q.y) - radius).powi(2))
-            .sum::<f64>()
-            / v.len() as f64)
-            .sqrt()
-    };
-    assert!(
-        rms(&p) < 0.7 * rms(&s.points),
-        "{} vs {}",
-        rms(&p),
-        rms(&s.points)
-    );
+    prep.noisy(&clean, &noise, seed).unwrap()
+}
+
+fn radial_rms(v: &[Point]) -> f64 {
+    (v.iter()
+        .map(|q| (q.x.hypot(q.y) - 1.0).powi(2))
+        .sum::<f64>()
+        / v.len() as f64)
+        .sqrt()
 }
 
 #[test]
-fn curve_noisy_leaves_the_ends_of_an_open_curve_in_place() {
-    let s = Shape::named("arc")
+fn denoise_moves_a_noisy_circle_toward_the_curve() {
+    // Unit circle, normal noise U(-1,1) * 0.1 (lfs = 1), about 20 points;
+    // 5 seeds. The radial RMS error must drop by more than 15% on each (seed
+    // 0: 21%; one round of the projection over 5-point neighbourhoods on so
+    // sparse a sample removes only part of the noise).
+    for seed in 0..5 {
+        let s = noisy("circle", 0.2, 0.1, 1, NoiseKind::Normal, seed);
+        let t = triangulate(&s.points, Algorithm::DivideAndConquer).unwrap();
+        let d = denoise(&t);
+        let (before, after) = (radial_rms(&s.points), radial_rms(&d.points));
+        assert!(after < 0.85 * before, "seed {seed}: {after} vs {before}");
+        assert!(d.source.windows(2).all(|w| w[0] < w[1]));
+    }
+}
+
+#[test]
+fn denoise_merges_thesis_style_clusters_and_curve_noisy_closes_the_circle() {
+    // Three points per sample in the disk of radius 0.1 lfs: `curve` alone
+    // breaks into many pieces; after denoising, one piece (measured: closed
+    // on seeds 0 and 1, one edge short of closed on seed 2), and the radial
+    // RMS error drops by 24-39%.
+    let mut closed = 0;
+    for seed in 0..3 {
+        let s = noisy("circle", 0.2, 0.1, 3, NoiseKind::Disk, seed);
+        let (p, e) = curve_noisy(&s.points).unwrap();
+        assert!(p.len() < s.points.len(), "seed {seed}: nothing merged");
+        assert!(radial_rms(&p) < 0.8 * radial_rms(&s.points), "seed {seed}");
+        let g = graph_shape(p.len(), &e);
+        assert!(
+            g.components == 1 && g.isolated == 0 && g.degree_at_most_2,
+            "seed {seed}: {g:?}"
+        );
+        closed += usize::from(e.len() == p.len());
+        let raw = graph_shape(s.points.len(), &curve_points(&s.points).unwrap());
+        assert!(raw.components > 5, "seed {seed}: curve alone gave {raw:?}");
+    }
+    assert!(closed >= 2);
+}
+
+#[test]
+fn denoise_keeps_a_clean_sample_nearly_in_place() {
+    let s = Shape::named("ellipse")
         .unwrap()
         .prepare()
-        .adaptive(0.2, 0.3, 0)
+        .adaptive(0.2, 0.3, 1)
         .unwrap();
-    let (p, e) = curve_noisy(&s.points).unwrap();
-    let d = degrees(p.len(), &e);
-    for v in 0..p.len() {
-        if d[v] == 1 {
-            assert_eq!(p[v], s.points[v]);
+    let t = triangulate(&s.points, Algorithm::DivideAndConquer).unwrap();
+    let d = denoise(&t);
+    assert_eq!(d.points.len(), s.points.len());
+    for (q, &i) in d.points.iter().zip(&d.source) {
+        let p = s.points[i];
+        assert!((q.x - p.x).hypot(q.y - p.y) < 0.01, "{i} moved");
+    }
+    let (_, e) = curve_noisy(&s.points).unwrap();
+    assert_eq!(e, normalize(&s.edges));
+}
+
+#[test]
+fn curve_noisy_on_noisy_open_curves_keeps_two_ends_of_degree_one() {
+    for name in ["arc", "spiral"] {
+        for seed in 0..3 {
+            let s = noisy(name, 0.1, 0.05, 1, NoiseKind::Normal, seed);
+            let (p, e) = curve_noisy(&s.points).unwrap();
+            let d = degrees(p.len(), &e);
+            assert_eq!(
+                d.iter().filter(|&&x| x == 1).count(),
+                2,
+                "{name} seed {seed}"
+            );
+            assert!(d.iter().all(|&x| x == 1 || x == 2), "{name} seed {seed}");
+            assert_eq!(e.len(), p.len() - 1, "{name} seed {seed}: not one path");
         }
     }
+}
+
+#[test]
+fn curve_noisy_degenerate_input() {
+    assert_eq!(curve_noisy(&[]), Ok((vec![], vec![])));
+    let one = pts(&[[1.0, 2.0]]);
+    assert_eq!(curve_noisy(&one), Ok((one.clone(), vec![])));
+    let two = pts(&[[0.0, 0.0], [1.0, 0.0]]);
+    assert_eq!(curve_noisy(&two), Ok((two.clone(), vec![(0, 1)])));
+    // Three points: too few for a fit, nothing moves.
+    let three = pts(&[[0.0, 0.0], [1.0, 0.1], [2.0, 0.0]]);
+    assert_eq!(
+        curve_noisy(&three),
+        Ok((three.clone(), vec![(0, 1), (1, 2)]))
+    );
+    // Collinear: every neighbourhood is exactly collinear, so no point moves
+    // and the output is the sorted path.
+    let line = pts(&[
+        [3.0, 0.0],
+        [0.0, 0.0],
+        [1.0, 0.0],
+        [2.0, 0.0],
+        [4.0, 0.0],
+        [5.0, 0.0],
+    ]);
+    let (p, e) = curve_noisy(&line).unwrap();
+    assert_eq!(p, line);
+    assert_eq!(e, vec![(0, 3), (0, 4), (1, 2), (2, 3), (4, 5)]);
+    // Duplicates: represented by their first occurrence (merged away).
+    let dup = pts(&[[0.0, 0.0], [1.0, 0.0], [0.0, 0.0], [2.0, 0.0], [1.0, 0.0]]);
+    let (p, e) = curve_noisy(&dup).unwrap();
+    assert_eq!(p, pts(&[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]]));
+    assert_eq!(e, vec![(0, 1), (1, 2)]);
 }
 
 // ---- exact oracle -------------------------------------------------------
@@ -311,5 +400,20 @@ proptest! {
             .map(|i| t.neighbors(VertexId::from_index(i)).map(|w| w.index()).collect())
             .collect();
         prop_assert_eq!(e, oracle_curve(&v, &voronoi, &dn));
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::default())]
+    #[test]
+    fn curve_noisy_never_panics_and_outputs_a_graph_of_degree_two(v in points_strategy()) {
+        let p = pts(&v);
+        let (q, e) = curve_noisy(&p).unwrap();
+        prop_assert!(q.len() <= p.len());
+        prop_assert!(q.iter().all(|c| c.x.is_finite() && c.y.is_finite()));
+        prop_assert!(e.iter().all(|&(a, b)| a < b && b < q.len()));
+        prop_assert!(degrees(q.len(), &e).iter().all(|&d| d <= 2));
+        // The reconstruction step is `curve` on the output points.
+        prop_assert_eq!(e, curve_points(&q).unwrap());
     }
 }
