@@ -3,6 +3,7 @@
 
 use crate::bounds::{certified_sign, INCIRCLE_ERRBOUND_A, ORIENT_ERRBOUND_A};
 use crate::errorfree::Proof;
+use crate::integer::in_circle_integer;
 use crate::point::{lexicographic, Point};
 use core::cmp::Ordering;
 
@@ -207,25 +208,26 @@ fn in_circle_eval(a: Point, b: Point, c: Point, d: Point) -> ([f64; 6], f64, f64
 /// The stages after the filter, out of line so that the filtered path stays small.
 #[inline(never)]
 fn in_circle_exact(a: Point, b: Point, c: Point, d: Point, diffs: [f64; 6], det: f64) -> Ordering {
-    in_circle_error_free_from(a, b, c, d, diffs, det)
+    let proof = in_circle_proof(a, b, c, d, diffs);
+    proof
+        .sign(det)
+        .or_else(|| {
+            proof
+                .leaves_exact()
+                .then(|| in_circle_integer(diffs, proof.leaves()))
+                .flatten()
+        })
         .unwrap_or_else(|| robust_sign(robust::incircle(coord(a), coord(b), coord(c), coord(d))))
 }
 
-/// The error-free stage of [`in_circle`] on the filter's differences and `det`.
+/// The error-free proof for [`in_circle`] on the filter's differences.
 ///
 /// Spans over the common span `D` of the six differences: the products and
 /// squares `D²`, the lifts and the 2×2 minors one bit more, their products,
 /// then two sums. With `D = [g, h)` the last node is `[4g, 4h + 4)`: the test
 /// is `h - g ≤ 12` (and no underflow or overflow).
 #[inline]
-fn in_circle_error_free_from(
-    a: Point,
-    b: Point,
-    c: Point,
-    d: Point,
-    diffs: [f64; 6],
-    det: f64,
-) -> Option<Ordering> {
+fn in_circle_proof(a: Point, b: Point, c: Point, d: Point, diffs: [f64; 6]) -> Proof {
     let mut p = Proof::new();
     p.diff_computed(a.x, d.x, diffs[0]);
     p.diff_computed(b.x, d.x, diffs[1]);
@@ -242,7 +244,7 @@ fn in_circle_error_free_from(
     p.node(term);
     p.node(two);
     p.node(two.add(term));
-    p.sign(det)
+    p
 }
 
 /// Filter stage of [`in_circle`] alone (see [`crate::stages`]): the sign of
@@ -259,7 +261,21 @@ pub fn in_circle_filter(a: Point, b: Point, c: Point, d: Point) -> Option<Orderi
 /// answers clear cases that the filter would certify.
 pub fn in_circle_error_free(a: Point, b: Point, c: Point, d: Point) -> Option<Ordering> {
     let (diffs, det, _) = in_circle_eval(a, b, c, d);
-    in_circle_error_free_from(a, b, c, d, diffs, det)
+    in_circle_proof(a, b, c, d, diffs).sign(det)
+}
+
+/// Integer stage of [`in_circle`] alone (see [`crate::stages`] and
+/// `integer.rs`): the exact sign of the in-circle determinant in 256-bit
+/// integer arithmetic when the six coordinate differences are exact and
+/// share a span of at most 62 bits, else `None`.
+pub fn in_circle_integer_stage(a: Point, b: Point, c: Point, d: Point) -> Option<Ordering> {
+    let (diffs, _, _) = in_circle_eval(a, b, c, d);
+    let proof = in_circle_proof(a, b, c, d, diffs);
+    if proof.leaves_exact() {
+        in_circle_integer(diffs, proof.leaves())
+    } else {
+        None
+    }
 }
 
 /// [`in_circle`] with a symbolic perturbation that breaks every cocircular tie.

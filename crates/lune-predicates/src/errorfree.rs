@@ -123,6 +123,18 @@ impl Span {
         }
     }
 
+    /// `lo`, the exponent every value of the span is a multiple of.
+    #[inline]
+    pub(crate) fn lo(self) -> i32 {
+        self.lo
+    }
+
+    /// `hi - lo`: the bits an integer needs for the values of the span.
+    #[inline]
+    pub(crate) fn width(self) -> i32 {
+        self.hi - self.lo
+    }
+
     /// Every real in the span is an `f64` (the lemma of the module docs).
     #[inline]
     pub(crate) fn fits(self) -> bool {
@@ -137,6 +149,7 @@ impl Span {
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Proof {
     exact: bool,
+    leaves_exact: bool,
     leaves: Span,
 }
 
@@ -146,6 +159,7 @@ impl Proof {
     pub(crate) fn new() -> Self {
         Proof {
             exact: true,
+            leaves_exact: true,
             leaves: Span::ZERO,
         }
     }
@@ -156,6 +170,7 @@ impl Proof {
     pub(crate) fn diff(&mut self, a: f64, b: f64) -> f64 {
         let (x, tail) = two_diff(a, b);
         self.exact &= tail == 0.0;
+        self.leaves_exact &= tail == 0.0;
         self.leaves = self.leaves.union(Span::of(x));
         x
     }
@@ -167,6 +182,7 @@ impl Proof {
         let a_virtual = x + b_virtual;
         let tail = (a - a_virtual) + (b_virtual - b);
         self.exact &= tail == 0.0;
+        self.leaves_exact &= tail == 0.0;
         self.leaves = self.leaves.union(Span::of(x));
         x
     }
@@ -176,6 +192,12 @@ impl Proof {
     pub(crate) fn value(&mut self, x: f64) -> f64 {
         self.leaves = self.leaves.union(Span::of(x));
         x
+    }
+
+    /// Every leaf so far is exact (whatever the node spans).
+    #[inline]
+    pub(crate) fn leaves_exact(&self) -> bool {
+        self.leaves_exact
     }
 
     /// The common span of the leaves so far.

@@ -53,6 +53,7 @@ mod distance;
 pub mod domain;
 pub mod errorfree;
 mod expansion;
+mod integer;
 mod point;
 pub mod stages;
 

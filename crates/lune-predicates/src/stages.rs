@@ -18,7 +18,10 @@
 //! | `beta_circle_*(p, q, r, β)` | `β²D² - (β-1)(β+1)\|p-r\|²\|q-r\|²` | 4 (+β²) | `(13 + 390ε)ε` |
 //! | `circumradius_*(a, b, c, p, q)` | `\|ab\|²\|bc\|²\|ca\|² - 4O²\|pq\|²` | 6 | `(14 + 448ε)ε` |
 
-pub use crate::basic::{in_circle_error_free, in_circle_filter, orient2d_error_free};
+pub use crate::basic::{
+    in_circle_error_free, in_circle_filter, in_circle_integer_stage as in_circle_integer,
+    orient2d_error_free,
+};
 pub use crate::circumradius::{circumradius_error_free, circumradius_exact, circumradius_filter};
 pub use crate::disk::{
     beta_circle_error_free, beta_circle_exact, beta_circle_filter, beta_lune_error_free,

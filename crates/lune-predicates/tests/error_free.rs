@@ -336,3 +336,80 @@ fn circumradius_answers_small_integer_ties_and_declines_wide_ones() {
     let far_q = Point::new(t + 1.0 + 3.0 * t, -4.0 * t);
     assert_eq!(stages::circumradius_error_free(a, b, c, far, far_q), None);
 }
+
+/// Points `(cos t, sin t)` for `n` angles from a fixed SplitMix64 sequence.
+fn unit_circle(n: usize) -> Vec<[f64; 2]> {
+    let mut s = 0x6c75_6e65u64;
+    (0..n)
+        .map(|_| {
+            s = s.wrapping_add(0x9e37_79b9_7f4a_7c15);
+            let mut z = s;
+            z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+            let t = std::f64::consts::TAU * ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64;
+            [t.cos(), t.sin()]
+        })
+        .collect()
+}
+
+#[test]
+fn in_circle_integer_stage_answers_near_cocircular_points() {
+    // Points on the unit circle (rounded): the filter fails on most
+    // quadruples of nearby points, the error-free stage on all of them (the
+    // float evaluation rounds), and the integer stage answers those whose
+    // differences are exact, exactly (checked against the oracle).
+    let mut pts = unit_circle(64);
+    pts.sort_by(|a, b| a[1].atan2(a[0]).total_cmp(&b[1].atan2(b[0])));
+    let (mut misses, mut answered) = (0, 0);
+    for i in 0..pts.len() - 3 {
+        for (a, b, c, d) in [(i, i + 1, i + 2, i + 3), (i, i + 2, i + 3, i + 1)] {
+            let (pa, pb, pc, pd) = (pts[a], pts[b], pts[c], pts[d]);
+            let want = oracle::in_circle(pa, pb, pc, pd);
+            let (qa, qb, qc, qd) = (pt(pa), pt(pb), pt(pc), pt(pd));
+            if let Some(s) = stages::in_circle_integer(qa, qb, qc, qd) {
+                assert_eq!(s, want, "{pa:?} {pb:?} {pc:?} {pd:?}");
+            }
+            if stages::in_circle_filter(qa, qb, qc, qd).is_none() {
+                misses += 1;
+                assert_eq!(stages::in_circle_error_free(qa, qb, qc, qd), None);
+                answered += stages::in_circle_integer(qa, qb, qc, qd).is_some() as usize;
+            }
+        }
+    }
+    assert!(misses > 20, "{misses} filter failures");
+    assert!(
+        2 * answered > misses,
+        "integer stage answered {answered} of {misses}"
+    );
+}
+
+#[test]
+fn in_circle_integer_stage_declines_wide_or_inexact_differences() {
+    let (a, b, c) = (
+        Point::new(0.0, 0.0),
+        Point::new(1.0, 0.0),
+        Point::new(0.0, 1.0),
+    );
+    // A difference with bits 2^0 .. 2^-70: 71 bits, wider than 62.
+    let d = Point::new(0.5 + pow2(-52), pow2(-70));
+    assert_eq!(stages::in_circle_integer(a, b, c, d), None);
+    // An inexact difference (1 - 2^60 rounds).
+    assert_eq!(
+        stages::in_circle_integer(a, b, c, Point::new(pow2(60), 0.5)),
+        None
+    );
+    // Exact differences from 1 to 2^61 (62 bits): answered, and right;
+    // from 1 to 2^62 (63 bits): declined.
+    let o = Point::new(0.0, 0.0);
+    for (k, answers) in [(61, true), (62, false)] {
+        let far = Point::new(pow2(k), 0.0);
+        let got = stages::in_circle_integer(far, b, c, o);
+        assert_eq!(got.is_some(), answers, "2^{k}");
+        if let Some(s) = got {
+            assert_eq!(
+                s,
+                oracle::in_circle([pow2(k), 0.0], [1.0, 0.0], [0.0, 1.0], [0.0, 0.0])
+            );
+        }
+    }
+}

@@ -425,6 +425,7 @@ proptest! {
         let (a, b, c, d) = (pt(v[0]), pt(v[1]), pt(v[2]), pt(v[3]));
         check_error_free(stages::in_circle_filter(a, b, c, d), want)?;
         check_error_free(stages::in_circle_error_free(a, b, c, d), want)?;
+        check_error_free(stages::in_circle_integer(a, b, c, d), want)?;
     }
 
     #[test]
