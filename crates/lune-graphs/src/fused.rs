@@ -220,7 +220,7 @@ pub(crate) fn scan(t: &Triangulation, rng: RngTest, nng: bool) -> Scanned {
                 continue;
             }
             let mut f = 0;
-            if rng != RngTest::Skip && !in_lune(pa, pb, c) && !in_lune(pa, pb, d) {
+            if (rng != RngTest::Skip || nng) && !in_lune(pa, pb, c) && !in_lune(pa, pb, d) {
                 f |= URQ;
                 if let Some(s) = search.as_mut() {
                     if (half_lune_covered(pa, pb, c) && half_lune_covered(pa, pb, d))
@@ -235,7 +235,13 @@ pub(crate) fn scan(t: &Triangulation, rng: RngTest, nng: bool) -> Scanned {
             flags.push(f);
         }
         if let Some(nr) = nearest.as_mut() {
-            for (&(a, b), &k) in edges[first_new..].iter().zip(&keys[first_new..]) {
+            // Every NNG edge is an RNG edge, so it passes the Urquhart test.
+            for ((&(a, b), &k), _) in edges[first_new..]
+                .iter()
+                .zip(&keys[first_new..])
+                .zip(&flags[first_new..])
+                .filter(|(_, &f)| f & URQ != 0)
+            {
                 nr.offer(pts, a as usize, b, k);
                 nr.offer(pts, b as usize, a, k);
             }
@@ -258,7 +264,8 @@ impl Scanned {
             .as_ref()
             .expect("flag_nng needs the nearest neighbours of the scan");
         for ((&(a, b), &k), f) in self.edges.iter().zip(&self.keys).zip(&mut self.flags) {
-            if nr.tied(pts, a as usize, b, k) || nr.tied(pts, b as usize, a, k) {
+            // Only Urquhart edges were offered (every NNG edge is one).
+            if *f & URQ != 0 && (nr.tied(pts, a as usize, b, k) || nr.tied(pts, b as usize, a, k)) {
                 *f |= NNG;
             }
         }
@@ -271,13 +278,15 @@ impl Scanned {
             .filter(|&i| self.flags[i as usize] & candidates != 0)
             .collect();
         let order = length_order(pts, &self.edges, &self.keys, ids);
+        // Gather the endpoints in order first (a tight loop keeps many
+        // scattered loads in flight), then run the union–find on them.
+        let pairs: Vec<(u32, u32)> = order.iter().map(|&i| self.edges[i as usize]).collect();
         let mut uf = UnionFind::new(pts.len());
         let mut left = num_vertices.saturating_sub(1);
-        for i in order {
+        for (&i, &(a, b)) in order.iter().zip(&pairs) {
             if left == 0 {
                 break;
             }
-            let (a, b) = self.edges[i as usize];
             if uf.union(a, b) {
                 self.flags[i as usize] |= EMST;
                 left -= 1;
@@ -296,25 +305,25 @@ impl Scanned {
     pub(crate) fn graphs(&self, t: &Triangulation, select: &[Option<u8>]) -> Vec<Graph> {
         let keep = |f: u8, s: Option<u8>| s.is_none_or(|bit| f & bit != 0);
         let any = |f: u8| select.iter().any(|&s| keep(f, s));
-        let sorted = sort_by_smaller_end(
+        let mut out: Vec<Vec<(u32, u32)>> = select.iter().map(|_| Vec::new()).collect();
+        sort_by_smaller_end(
             t.points().len(),
             self.edges
                 .iter()
                 .zip(&self.flags)
                 .filter(|(_, &f)| any(f))
                 .map(|(&e, &f)| (e, f)),
+            |e, f| {
+                for (o, &s) in out.iter_mut().zip(select) {
+                    if keep(f, s) {
+                        o.push(e);
+                    }
+                }
+            },
         );
         let is_vertex = is_vertex(t);
-        select
-            .iter()
-            .map(|&s| {
-                let edges = sorted
-                    .iter()
-                    .filter(|&&(_, f)| keep(f, s))
-                    .map(|&(e, _)| e)
-                    .collect();
-                Graph::from_sorted(is_vertex.clone(), edges)
-            })
+        out.into_iter()
+            .map(|edges| Graph::from_sorted(is_vertex.clone(), edges))
             .collect()
     }
 }
@@ -333,13 +342,15 @@ pub(crate) fn is_vertex(t: &Triangulation) -> Vec<bool> {
 const INDEX_BITS: u32 = 28;
 const INDEX_MASK: u32 = (1 << INDEX_BITS) - 1;
 
-/// Edges (any orientation, no repeats) with 4-bit flags, sorted as `(i < j)`
-/// pairs: a counting sort on the smaller end, then a sort of each bucket (a
-/// handful of entries) by the larger end. O(n + E).
+/// Edges (any orientation, no repeats) with 4-bit flags, handed to `emit`
+/// as `(i < j)` pairs in increasing order: a counting sort on the smaller
+/// end, then a sort of each bucket (a handful of entries) by the larger end.
+/// O(n + E).
 pub(crate) fn sort_by_smaller_end(
     n: usize,
     edges: impl Iterator<Item = ((u32, u32), u8)> + Clone,
-) -> Vec<((u32, u32), u8)> {
+    mut emit: impl FnMut((u32, u32), u8),
+) {
     // end[i] = start of bucket i + 1 after the prefix sums; it becomes the
     // end of bucket i after the scatter.
     let mut end = vec![0u32; n];
@@ -363,7 +374,6 @@ pub(crate) fn sort_by_smaller_end(
         packed[end[lo] as usize] = a.max(b) | (u32::from(f) << INDEX_BITS);
         end[lo] += 1;
     }
-    let mut out = Vec::with_capacity(total);
     let mut start = 0usize;
     for (lo, &stop) in end.iter().enumerate() {
         let bucket = &mut packed[start..stop as usize];
@@ -372,10 +382,9 @@ pub(crate) fn sort_by_smaller_end(
             bucket.sort_unstable_by_key(|&x| x & INDEX_MASK);
         }
         for &x in bucket.iter() {
-            out.push(((lo as u32, x & INDEX_MASK), (x >> INDEX_BITS) as u8));
+            emit((lo as u32, x & INDEX_MASK), (x >> INDEX_BITS) as u8);
         }
     }
-    out
 }
 
 /// The ids sorted by the EXACT length of `edges[id]`, ties by id.
@@ -568,7 +577,8 @@ mod tests {
 
     #[test]
     fn sort_by_smaller_end_orders_and_keeps_flags() {
-        let got = sort_by_smaller_end(
+        let mut got = Vec::new();
+        sort_by_smaller_end(
             5,
             [
                 ((4, 0), 1u8),
@@ -578,6 +588,7 @@ mod tests {
                 ((2, 1), 9),
             ]
             .into_iter(),
+            |e, f| got.push((e, f)),
         );
         assert_eq!(
             got,

@@ -1,27 +1,42 @@
-//! Union–find with path halving and union by size (Tarjan 1975).
+//! Union–find with path halving and union by rank (Tarjan 1975; Tarjan and
+//! van Leeuwen, J. ACM 31(2):245–281, 1984).
 
-/// Disjoint sets over `0..n`.
+/// Disjoint sets over `0..n`, `n < 2^31`, in ONE array: `parent[x]` is the
+/// parent of `x`, or, for a root, `ROOT + rank` (the rank bounds the height
+/// of the tree, below 32). A union touches each root once, not twice.
 pub(crate) struct UnionFind {
     parent: Vec<u32>,
-    size: Vec<u32>,
 }
+
+/// Entries at or above this mark a root.
+const ROOT: u32 = 1 << 31;
 
 impl UnionFind {
     pub(crate) fn new(n: usize) -> Self {
+        debug_assert!(
+            n < ROOT as usize,
+            "union-find over fewer than 2^31 elements"
+        );
         UnionFind {
-            parent: (0..n as u32).collect(),
-            size: vec![1; n],
+            parent: vec![ROOT; n],
         }
     }
 
+    /// The root of `x`'s set (path halving on the way).
     #[inline]
     pub(crate) fn find(&mut self, mut x: u32) -> u32 {
-        while self.parent[x as usize] != x {
-            let g = self.parent[self.parent[x as usize] as usize];
+        loop {
+            let p = self.parent[x as usize];
+            if p >= ROOT {
+                return x;
+            }
+            let g = self.parent[p as usize];
+            if g >= ROOT {
+                return p;
+            }
             self.parent[x as usize] = g;
             x = g;
         }
-        x
     }
 
     /// Join the sets of `a` and `b`; `false` if they were already one set.
@@ -31,11 +46,33 @@ impl UnionFind {
         if ra == rb {
             return false;
         }
-        if self.size[ra as usize] < self.size[rb as usize] {
+        let (ka, kb) = (self.parent[ra as usize], self.parent[rb as usize]);
+        if ka < kb {
             core::mem::swap(&mut ra, &mut rb);
         }
         self.parent[rb as usize] = ra;
-        self.size[ra as usize] += self.size[rb as usize];
+        if ka == kb {
+            self.parent[ra as usize] += 1;
+        }
         true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unions_and_finds_on_a_path_and_a_cycle() {
+        let mut uf = UnionFind::new(6);
+        assert!(uf.union(0, 1));
+        assert!(uf.union(2, 3));
+        assert!(uf.union(1, 2));
+        assert!(!uf.union(3, 0), "0-1-2-3 already joined");
+        assert_eq!(uf.find(0), uf.find(3));
+        assert_ne!(uf.find(4), uf.find(0));
+        assert!(uf.union(4, 5));
+        assert!(uf.union(5, 0));
+        assert_eq!(uf.find(4), uf.find(2));
     }
 }
