@@ -1,7 +1,7 @@
 //! The Euclidean minimum spanning tree: Kruskal on Delaunay edges with exact
 //! length order.
 
-use crate::fused::{self, RngTest, EMST, URQ};
+use crate::fused::{self, RngTest, URQ};
 use crate::Graph;
 use lune_delaunay::Triangulation;
 #[cfg(doc)]
@@ -51,7 +51,7 @@ use lune_predicates::compare_lengths;
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn emst(t: &Triangulation) -> Graph {
-    let mut sc = fused::scan(t, RngTest::Urquhart, false);
-    sc.flag_emst(t.points(), URQ, t.num_vertices());
-    sc.graph(t, Some(EMST))
+    let sc = fused::scan(t, RngTest::Urquhart, false);
+    let tree = sc.emst_edges(t.points(), URQ, t.num_vertices());
+    Graph::from_edges(fused::is_vertex(t), tree)
 }

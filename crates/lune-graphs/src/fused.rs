@@ -8,10 +8,10 @@
 //!                   Gabriel edge → key = fl(|ab|²), offers to the NNG minima,
 //!                   Urquhart apex test, 60° certificate, complete search
 //!   nng flags     per Gabriel edge: tied with the exact nearest of an end?
-//!   kruskal       radix order of the candidates' keys, exact fix-up of
-//!                 near ties, union–find: EMST flags
-//!   emit          counting sort by the smaller input index, once; each
-//!                 graph is a filtered copy of that sorted list
+//!   kruskal       radix order of the candidates' keys (the edge rides
+//!                 along), exact fix-up of near ties, union–find
+//!   emit          counting sort by the smaller input index, once; Gabriel,
+//!                 RNG and NNG are filtered copies of that sorted list
 //! ```
 //!
 //! Every MST lies in the RNG, every NNG edge too, and the RNG lies in the
@@ -41,8 +41,6 @@ use lune_predicates::{
 
 /// The edge is an RNG edge.
 pub(crate) const RNG: u8 = 1;
-/// The edge is in the EMST.
-pub(crate) const EMST: u8 = 2;
 /// The edge is an NNG edge.
 pub(crate) const NNG: u8 = 4;
 /// No apex is strictly inside the open lune: not strictly longest in an
@@ -90,7 +88,7 @@ pub(crate) struct Scanned {
     pub(crate) edges: Vec<(u32, u32)>,
     /// `fl(|ab|²)` of each edge.
     pub(crate) keys: Vec<f64>,
-    /// [`RNG`], [`EMST`], [`NNG`], [`URQ`] bits of each edge.
+    /// [`RNG`], [`NNG`], [`URQ`] bits of each edge.
     pub(crate) flags: Vec<u8>,
     nearest: Option<Nearest>,
 }
@@ -272,26 +270,34 @@ impl Scanned {
     }
 
     /// Kruskal over the edges flagged `candidates` ([`RNG`] or [`URQ`]: both
-    /// hold every MST) in exact length order: set [`EMST`] on the tree edges.
-    pub(crate) fn flag_emst(&mut self, pts: &[Point], candidates: u8, num_vertices: usize) {
-        let ids: Vec<u32> = (0..self.edges.len() as u32)
-            .filter(|&i| self.flags[i as usize] & candidates != 0)
+    /// hold every MST) in exact length order: the tree edges.
+    pub(crate) fn emst_edges(
+        &self,
+        pts: &[Point],
+        candidates: u8,
+        num_vertices: usize,
+    ) -> Vec<(u32, u32)> {
+        let rec: Vec<u128> = self
+            .edges
+            .iter()
+            .zip(&self.keys)
+            .zip(&self.flags)
+            .filter(|(_, &f)| f & candidates != 0)
+            .map(|((&(a, b), &k), _)| record(k, a, b))
             .collect();
-        let order = length_order(pts, &self.edges, &self.keys, ids);
-        // Gather the endpoints in order first (a tight loop keeps many
-        // scattered loads in flight), then run the union–find on them.
-        let pairs: Vec<(u32, u32)> = order.iter().map(|&i| self.edges[i as usize]).collect();
         let mut uf = UnionFind::new(pts.len());
         let mut left = num_vertices.saturating_sub(1);
-        for (&i, &(a, b)) in order.iter().zip(&pairs) {
+        let mut tree = Vec::with_capacity(left);
+        for (a, b) in length_order(pts, rec) {
             if left == 0 {
                 break;
             }
             if uf.union(a, b) {
-                self.flags[i as usize] |= EMST;
+                tree.push((a, b));
                 left -= 1;
             }
         }
+        tree
     }
 
     /// The one graph `select` names (see [`Scanned::graphs`]).
@@ -387,84 +393,80 @@ pub(crate) fn sort_by_smaller_end(
     }
 }
 
-/// The ids sorted by the EXACT length of `edges[id]`, ties by id.
+/// A sort record: the key's bits in the high 64 bits, the edge `(a, b)` in
+/// the low 64 (the edge rides through the sort: no scattered look-up after).
+#[inline]
+pub(crate) fn record(k: f64, a: u32, b: u32) -> u128 {
+    u128::from(k.to_bits()) << 64 | u128::from(a) << 32 | u128::from(b)
+}
+
+/// The edges of `rec` (see [`record`]) sorted by EXACT length, ties by `(a, b)`.
 ///
-/// 1. LSD radix sort (11-bit digits, constant digits skipped) of
-///    `(prefix << 32) | id`, where `prefix` is the top 32 bits of the key's
-///    bit pattern: keys are `≥ +0.0` (sums of squares, never NaN in the
-///    domain), so their bit patterns order like the values, and the prefix
-///    orders them up to equal prefixes.
+/// 1. LSD radix sort (11-bit digits, constant digits skipped) by the top 32
+///    bits of the key's bit pattern (its `prefix`): keys are `≥ +0.0` (sums
+///    of squares, never NaN in the domain), so their bit patterns order like
+///    the values, and the prefix orders them up to equal prefixes.
 /// 2. Cut the sequence into runs: a cut before position `i` when its prefix
 ///    differs from the previous one AND the largest key of the current run is
 ///    [`certainly_shorter`] than the smallest key with `i`'s prefix
 ///    (`prefix << 32`), which every later key reaches. So every edge of a run
 ///    is exactly shorter than every edge after it.
-/// 3. Sort each run of two or more by (exact length, id): the keys decide when
-///    certain, [`compare_lengths`] otherwise.
-pub(crate) fn length_order(
-    pts: &[Point],
-    edges: &[(u32, u32)],
-    keys: &[f64],
-    ids: Vec<u32>,
-) -> Vec<u32> {
-    let mut packed: Vec<u64> = ids
-        .iter()
-        .map(|&i| (keys[i as usize].to_bits() >> 32) << 32 | u64::from(i))
-        .collect();
-    drop(ids);
-    radix_sort_high(&mut packed);
-    let prefix = |x: u64| x >> 32;
-    let id = |x: u64| (x & 0xffff_ffff) as u32;
-    let k = |x: u64| keys[id(x) as usize];
-    let exact = |x: &u64, y: &u64| {
-        let (i, j) = (id(*x), id(*y));
-        let (ki, kj) = (keys[i as usize], keys[j as usize]);
+/// 3. Sort each run of two or more by (exact length, edge): the keys decide
+///    when certain, [`compare_lengths`] otherwise.
+pub(crate) fn length_order(pts: &[Point], mut rec: Vec<u128>) -> Vec<(u32, u32)> {
+    radix_sort_high(&mut rec);
+    let prefix = |x: u128| (x >> 96) as u32;
+    let edge = |x: u128| ((x >> 32) as u32, x as u32);
+    let k = |x: u128| f64::from_bits((x >> 64) as u64);
+    let exact = |x: &u128, y: &u128| {
+        let (ki, kj) = (k(*x), k(*y));
         let by_length = if certainly_shorter(ki, kj) {
             Ordering::Less
         } else if certainly_shorter(kj, ki) {
             Ordering::Greater
         } else {
-            let ((a, b), (c, d)) = (edges[i as usize], edges[j as usize]);
+            let ((a, b), (c, d)) = (edge(*x), edge(*y));
             let p = |v: u32| pts[v as usize];
             compare_lengths(p(a), p(b), p(c), p(d))
         };
-        by_length.then(i.cmp(&j))
+        by_length.then(edge(*x).cmp(&edge(*y)))
     };
     let mut start = 0;
     let mut run_max = f64::NEG_INFINITY;
-    for i in 0..=packed.len() {
-        let cut = i == packed.len()
-            || (i > 0 && prefix(packed[i]) != prefix(packed[i - 1]) && {
-                let floor = f64::from_bits(prefix(packed[i]) << 32);
+    for i in 0..=rec.len() {
+        let cut = i == rec.len()
+            || (i > 0 && prefix(rec[i]) != prefix(rec[i - 1]) && {
+                let floor = f64::from_bits(u64::from(prefix(rec[i])) << 32);
                 certainly_shorter(run_max, floor)
             });
         if cut {
             if i - start > 1 {
-                packed[start..i].sort_unstable_by(exact);
+                rec[start..i].sort_unstable_by(exact);
             }
             start = i;
             run_max = f64::NEG_INFINITY;
         }
-        if i < packed.len() {
-            run_max = run_max.max(k(packed[i]));
+        if i < rec.len() {
+            run_max = run_max.max(k(rec[i]));
         }
     }
-    packed.into_iter().map(id).collect()
+    rec.into_iter().map(edge).collect()
 }
 
 /// Stable LSD radix sort of `v` by its top 32 bits (three digits of 11, 11
 /// and 10 bits; a digit shared by every entry costs only its histogram).
-fn radix_sort_high(v: &mut Vec<u64>) {
+fn radix_sort_high(v: &mut Vec<u128>) {
     if v.len() < 64 {
-        v.sort_unstable_by_key(|&x| x >> 32);
+        v.sort_by_key(|&x| x >> 96);
         return;
     }
-    let mut tmp = vec![0u64; v.len()];
-    for (shift, bits) in [(32u32, 11u32), (43, 11), (54, 10)] {
-        let mask = (1u64 << bits) - 1;
+    let mut tmp = vec![0u128; v.len()];
+    for (shift, bits) in [(96u32, 11u32), (107, 11), (118, 10)] {
+        let mask = (1u128 << bits) - 1;
+        let digit = |x: u128| ((x >> shift) & mask) as usize;
         let mut count = vec![0usize; 1 << bits];
         for &x in v.iter() {
-            count[((x >> shift) & mask) as usize] += 1;
+            count[digit(x)] += 1;
         }
         if count.contains(&v.len()) {
             continue;
@@ -475,7 +477,7 @@ fn radix_sort_high(v: &mut Vec<u64>) {
             *c = acc - *c;
         }
         for &x in v.iter() {
-            let d = ((x >> shift) & mask) as usize;
+            let d = digit(x);
             tmp[count[d]] = x;
             count[d] += 1;
         }
@@ -491,23 +493,22 @@ mod tests {
         Point::new(x, y)
     }
 
-    /// The plain exact order: (compare_lengths, id).
-    fn plain(pts: &[Point], edges: &[(u32, u32)]) -> Vec<u32> {
-        let mut ids: Vec<u32> = (0..edges.len() as u32).collect();
+    /// The plain exact order: (compare_lengths, edge).
+    fn plain(pts: &[Point], edges: &[(u32, u32)]) -> Vec<(u32, u32)> {
+        let mut e = edges.to_vec();
         let q = |v: u32| pts[v as usize];
-        ids.sort_by(|&i, &j| {
-            let ((a, b), (c, d)) = (edges[i as usize], edges[j as usize]);
-            compare_lengths(q(a), q(b), q(c), q(d)).then(i.cmp(&j))
+        e.sort_by(|&(a, b), &(c, d)| {
+            compare_lengths(q(a), q(b), q(c), q(d)).then((a, b).cmp(&(c, d)))
         });
-        ids
+        e
     }
 
-    fn order(pts: &[Point], edges: &[(u32, u32)]) -> Vec<u32> {
-        let keys: Vec<f64> = edges
+    fn order(pts: &[Point], edges: &[(u32, u32)]) -> Vec<(u32, u32)> {
+        let rec = edges
             .iter()
-            .map(|&(a, b)| key(pts[a as usize], pts[b as usize]))
+            .map(|&(a, b)| record(key(pts[a as usize], pts[b as usize]), a, b))
             .collect();
-        length_order(pts, edges, &keys, (0..edges.len() as u32).collect())
+        length_order(pts, rec)
     }
 
     /// Segments from point 0 to each other point.

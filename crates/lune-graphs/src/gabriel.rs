@@ -1,7 +1,7 @@
 //! The Gabriel graph (closed diametral disk), from the Delaunay triangulation.
 
-use crate::fused::{self, RngTest};
 use crate::mesh::Mesh;
+use crate::scan::Scan;
 use crate::Graph;
 use lune_delaunay::Triangulation;
 use lune_predicates::{diametral_side, DiskSide, Point};
@@ -53,7 +53,18 @@ use lune_predicates::{diametral_side, DiskSide, Point};
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn gabriel(t: &Triangulation) -> Graph {
-    fused::scan(t, RngTest::Skip, false).graph(t, None)
+    let sc = Scan::new(t);
+    let mut edges = Vec::new();
+    sc.for_each_edge(|a, b, apex| {
+        if gabriel_test(
+            sc.pt(a),
+            sc.pt(b),
+            apex.into_iter().flatten().map(|c| sc.pt(c)),
+        ) {
+            edges.push((a, b));
+        }
+    });
+    sc.graph(edges)
 }
 
 /// The local Gabriel test of a Delaunay edge `ab` with the given apexes.

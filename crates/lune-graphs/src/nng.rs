@@ -1,7 +1,7 @@
 //! The nearest-neighbour graph, all ties kept.
 
-use crate::fused::{self, RngTest, NNG};
 use crate::mesh::Mesh;
+use crate::scan::Scan;
 use crate::Graph;
 use core::cmp::Ordering;
 use lune_delaunay::Triangulation;
@@ -39,9 +39,45 @@ use lune_predicates::compare_distance;
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn nng(t: &Triangulation) -> Graph {
-    let mut sc = fused::scan(t, RngTest::Skip, true);
-    sc.flag_nng(t.points());
-    sc.graph(t, Some(NNG))
+    let sc = Scan::new(t);
+    sc.graph(nng_edges(&sc))
+}
+
+/// Two passes over the edges: the nearest neighbour of each vertex, then
+/// every edge tied with it (in exact arithmetic).
+pub(crate) fn nng_edges(sc: &Scan<'_>) -> Vec<(u32, u32)> {
+    let mut edges = Vec::new();
+    sc.for_each_edge(|a, b, _| edges.push((a, b)));
+    nng_among(sc, &edges)
+}
+
+/// The NNG edges among `edges`, which must contain every nearest-neighbour
+/// pair (the Delaunay or the Gabriel edges do).
+pub(crate) fn nng_among(sc: &Scan<'_>, edges: &[(u32, u32)]) -> Vec<(u32, u32)> {
+    const NONE: u32 = u32::MAX;
+    let mut best = vec![NONE; sc.n()];
+    let offer = |best: &mut [u32], a: u32, b: u32| {
+        let cur = best[a as usize];
+        if cur == NONE || compare_distance(sc.pt(a), sc.pt(b), sc.pt(cur)) == Ordering::Less {
+            best[a as usize] = b;
+        }
+    };
+    for &(a, b) in edges {
+        offer(&mut best, a, b);
+        offer(&mut best, b, a);
+    }
+    // `b` is tied with a's best if it is the best, or exactly as close
+    // (comparing a point with itself would send the filter to the exact
+    // path for nothing).
+    let tied = |a: u32, b: u32| {
+        let c = best[a as usize];
+        c == b || compare_distance(sc.pt(a), sc.pt(b), sc.pt(c)) == Ordering::Equal
+    };
+    edges
+        .iter()
+        .copied()
+        .filter(|&(a, b)| tied(a, b) || tied(b, a))
+        .collect()
 }
 
 /// All nearest neighbours of `a` (its Delaunay neighbours at the least

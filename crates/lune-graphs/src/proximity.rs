@@ -1,6 +1,6 @@
 //! The four proximity graphs of the hierarchy, in one pass over one mesh.
 
-use crate::fused::{self, RngTest, EMST, NNG, RNG};
+use crate::fused::{self, RngTest, NNG, RNG};
 use crate::Graph;
 use lune_delaunay::Triangulation;
 
@@ -60,12 +60,11 @@ pub fn proximity_graphs(t: &Triangulation) -> ProximityGraphs {
     let pts = t.points();
     let mut sc = fused::scan(t, RngTest::Complete, true);
     sc.flag_nng(pts);
-    sc.flag_emst(pts, RNG, t.num_vertices());
-    let mut g = sc
-        .graphs(t, &[None, Some(RNG), Some(EMST), Some(NNG)])
-        .into_iter();
-    let mut next = || g.next().expect("four graphs asked, four built");
-    let (gabriel, rng, emst, nng) = (next(), next(), next(), next());
+    let tree = sc.emst_edges(pts, RNG, t.num_vertices());
+    let mut g = sc.graphs(t, &[None, Some(RNG), Some(NNG)]).into_iter();
+    let mut next = || g.next().expect("three graphs asked, three built");
+    let (gabriel, rng, nng) = (next(), next(), next());
+    let emst = Graph::from_edges(fused::is_vertex(t), tree);
     ProximityGraphs {
         nng,
         emst,
