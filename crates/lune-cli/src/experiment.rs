@@ -8,9 +8,17 @@
 //!    `synthetic.csv`, `synthetic.md`, `synthetic.svg` (success rate against eps);
 //! 2. the noisy sweep: the same shapes at `--noisy-eps` with each `--noisy` level → `noisy.csv`,
 //!    `noisy.md` (skipped with `--noisy none`);
-//! 3. every `.ply` file under `--data` (recursively, sorted by path; default
+//! 3. the shapes with corners (square, star, the open zigzag) at each `--corners` spacing
+//!    (a fraction of the shortest side; piecewise samples, every corner sampled) → `corners.csv`,
+//!    `corners.md` (skipped with `--corners none`);
+//! 4. thesis-style noise: the smooth shapes at `--noisy-eps`, `--per-sample` points per sample
+//!    uniform in the disk of radius `--thesis-noise` × lfs → `thesis-noise.csv`,
+//!    `thesis-noise.md` (skipped with `--thesis-noise none`);
+//! 5. every `.ply` file under `--data` (recursively, sorted by path; default
 //!    `../shared/curve-data/with-truth` when that folder exists; `--data none` skips it) →
-//!    `curve-data.csv`, `curve-data.md`, `curve-data.svg`.
+//!    `curve-data.csv`, `curve-data.md`, `curve-data.svg`;
+//! 6. `noisy-summary.md`: median Hausdorff / diagonal, median components and the instances more
+//!    than 10% worse than `crwn-finite`, for the noisy parts (`experiment::noisy_summary`).
 //!
 //! The tables are printed on stdout. Timings in the CSV (`time_s`) vary between runs; every other
 //! column is deterministic.
@@ -21,9 +29,12 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use lune_reconstruct::experiment::{
-    csv, markdown_table, run_files, run_synthetic, svg_chart, Algo, Config, Row,
+    csv, markdown_table, noisy_summary, run_files, run_synthetic, svg_chart, Algo, Config, Row,
 };
-use lune_reconstruct::Shape;
+use lune_reconstruct::{NoiseKind, Shape};
+
+/// The reference algorithm of `noisy-summary.md`'s "worse" counts.
+const REFERENCE: &str = "crwn-finite";
 
 use crate::error::CliError;
 use crate::pipeline::{warn, with_stdout};
@@ -36,7 +47,10 @@ pub const AFTER_HELP: &str = "\
 WHAT IT WRITES (into --out)
   synthetic.csv synthetic.md synthetic.svg   shapes x eps x noise x algorithms x seeds
   noisy.csv noisy.md                         shapes at --noisy-eps x --noisy levels
+  corners.csv corners.md                     square, star, zigzag x --corners spacings
+  thesis-noise.csv thesis-noise.md           shapes at --noisy-eps, --per-sample points in a disk
   curve-data.csv curve-data.md curve-data.svg  every .ply under --data
+  noisy-summary.md                           medians and worse-than-crwn counts, noisy parts
 
 ALGORITHMS (--algos; default: all of lune_reconstruct::experiment::Algo::all())
   cr-finite cr-infinite cr-clip crwn-finite crwn-infinite crwn-clip crust nn-crust
@@ -45,7 +59,8 @@ ALGORITHMS (--algos; default: all of lune_reconstruct::experiment::Algo::all())
 
 EXAMPLES
   lune experiment --out docs/reconstruction                 # the docs' tables and charts
-  lune experiment --out tiny --seeds 1 --shapes circle --eps 0.2 --noisy none --data none
+  lune experiment --out tiny --seeds 1 --shapes circle --eps 0.2 --noisy none --corners none \
+    --thesis-noise none --data none
   lune experiment --shapes blob,rose --algos cr-finite,crust --eps 0.1,0.3,0.5";
 
 /// Arguments of `lune experiment`.
@@ -75,6 +90,15 @@ pub struct ExperimentArgs {
     /// Sampling eps of the noisy sweep.
     #[arg(long, default_value_t = 0.2)]
     pub noisy_eps: f64,
+    /// Spacings of the corner sweep (fractions of the shortest side), or `none`.
+    #[arg(long, default_value = "0.1,0.2,0.3,0.5")]
+    pub corners: String,
+    /// Disk radius (multiple of lfs) of the thesis-style noise sweep, or `none`.
+    #[arg(long, default_value = "0.1")]
+    pub thesis_noise: String,
+    /// Points per sample of the thesis-style noise sweep.
+    #[arg(long, default_value_t = 3)]
+    pub per_sample: usize,
     /// Folder of PLY files with truth, or `none` (default ../shared/curve-data/with-truth if it exists).
     #[arg(long)]
     pub data: Option<String>,
@@ -123,7 +147,8 @@ pub fn config(args: &ExperimentArgs) -> Result<Config, CliError> {
         let shape = Shape::named(s).map_err(usage)?;
         if !shape.is_smooth() {
             return Err(usage(format!(
-                "shape `{s}` has corners or crossings: the sweep needs eps-samples (smooth shapes)"
+                "shape `{s}` has corners or crossings: the sweep needs eps-samples (smooth shapes; \
+                 the shapes with corners have their own part, --corners)"
             )));
         }
     }
@@ -236,6 +261,26 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
     if !(args.noisy_eps > 0.0 && args.noisy_eps < 2.0) {
         return Err(usage("--noisy-eps: need a value in (0, 2)"));
     }
+    let corner_levels = if args.corners == "none" {
+        Vec::new()
+    } else {
+        numbers("--corners", &args.corners, 0.0)?
+    };
+    if corner_levels.iter().any(|&e| e <= 0.0 || e >= 2.0) {
+        return Err(usage("--corners: every value in (0, 2)"));
+    }
+    let thesis_level = if args.thesis_noise == "none" {
+        None
+    } else {
+        let v = numbers("--thesis-noise", &args.thesis_noise, 0.0)?;
+        match v[..] {
+            [d] if d > 0.0 => Some(d),
+            _ => return Err(usage("--thesis-noise: one value > 0, or none")),
+        }
+    };
+    if !(1..=100).contains(&args.per_sample) {
+        return Err(usage("--per-sample: need 1 to 100"));
+    }
     let data: Option<PathBuf> = match args.data.as_deref() {
         Some("none") => None,
         Some(d) => {
@@ -266,6 +311,10 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
     })?;
 
     let mut report = String::new();
+    let mut summary = String::from(
+        "Median Hausdorff distance / bbox diagonal (H), median output components (comp), and\n\
+         instances more than 10% worse than crwn-finite (worse), per noise level.\n\n",
+    );
     let rows = run_bar(args.quiet, "synthetic", |p| run_synthetic(&config, p)).map_err(usage)?;
     let table = write_set(
         &args.out,
@@ -284,6 +333,41 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
         let rows = run_bar(args.quiet, "noisy", |p| run_synthetic(&noisy, p)).map_err(usage)?;
         let table = write_set(&args.out, "noisy", &rows, None)?;
         report += &format!("## noisy ({} runs)\n\n{table}\n", rows.len());
+        summary += "## Synthetic, normal noise, one point per sample (noisy.csv)\n\n";
+        summary += &noisy_summary(&rows, REFERENCE);
+    }
+
+    if !corner_levels.is_empty() {
+        let corners = Config {
+            shapes: Shape::with_corners()
+                .iter()
+                .map(|s| s.to_string())
+                .collect(),
+            eps: corner_levels,
+            noise: vec![0.0],
+            ..config.clone()
+        };
+        let rows = run_bar(args.quiet, "corners", |p| run_synthetic(&corners, p)).map_err(usage)?;
+        let table = write_set(&args.out, "corners", &rows, None)?;
+        report += &format!("## corners ({} runs)\n\n{table}\n", rows.len());
+    }
+
+    if let Some(d) = thesis_level {
+        let thesis = Config {
+            eps: vec![args.noisy_eps],
+            noise: vec![d],
+            per_sample: args.per_sample,
+            noise_kind: NoiseKind::Disk,
+            ..config.clone()
+        };
+        let rows = run_bar(args.quiet, "thesis", |p| run_synthetic(&thesis, p)).map_err(usage)?;
+        let table = write_set(&args.out, "thesis-noise", &rows, None)?;
+        report += &format!("## thesis-noise ({} runs)\n\n{table}\n", rows.len());
+        summary += &format!(
+            "\n## Synthetic, thesis noise: {} points per sample in the disk of radius {d} lfs (thesis-noise.csv)\n\n",
+            args.per_sample
+        );
+        summary += &noisy_summary(&rows, REFERENCE);
     }
 
     if !files.is_empty() {
@@ -300,6 +384,11 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
             Some("Exact reconstructions, curve-data (clean)"),
         )?;
         report += &format!("## curve-data ({} runs)\n\n{table}\n", rows.len());
+        if rows.iter().any(|r| r.noise > 0.0) {
+            summary += "\n## curve-data noisy files (distances to the noisy truth polygon)\n\n";
+            summary += &noisy_summary(&rows, REFERENCE);
+        }
     }
+    write(&args.out, "noisy-summary.md", &summary)?;
     with_stdout(|w| w.write_all(report.as_bytes()))
 }

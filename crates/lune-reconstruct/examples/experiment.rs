@@ -94,7 +94,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     eprintln!();
     fs::write(out.join("thesis-noise.csv"), csv(&rows))?;
     fs::write(out.join("thesis-noise.md"), markdown_table(&rows))?;
-    summary += "\n## Synthetic, thesis noise: 3 points per sample in the disk of radius eps/2 lfs (thesis-noise.csv)\n\n";
+    summary += "\n## Synthetic, thesis noise: 3 points per sample in the disk of radius 0.1 lfs (thesis-noise.csv)\n\n";
     summary += &noisy_summary(&rows, reference);
 
     let root = Path::new(concat!(
@@ -118,8 +118,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         for e in errors {
             eprintln!("{e}");
         }
-        summary += "\n## curve-data noisy files (distances to the noisy truth polygon)\n\n";
-        summary += &noisy_summary(&rows, reference);
+        if rows.iter().any(|r| r.noise > 0.0) {
+            summary += "\n## curve-data noisy files (distances to the noisy truth polygon)\n\n";
+            summary += &noisy_summary(&rows, reference);
+        }
         fs::write(out.join("curve-data.csv"), csv(&rows))?;
         fs::write(out.join("curve-data.md"), markdown_table(&rows))?;
         fs::write(

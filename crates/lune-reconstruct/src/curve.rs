@@ -63,7 +63,10 @@
 use core::cmp::Ordering;
 
 use lune_delaunay::{triangulate, Algorithm, Triangulation, VertexId};
-use lune_predicates::{angle_sign, compare_distance, compare_distance_to, compare_lengths, Point};
+use lune_predicates::{
+    angle_sign, compare_distance, compare_distance_to, compare_lengths, orient2d, Orientation,
+    Point,
+};
 
 use crate::sample::Edge;
 
@@ -281,73 +284,65 @@ pub struct Denoised {
     pub residual: Vec<f64>,
 }
 
-/// The `k` points nearest to `p` reached by a best-first search from `p` over
-/// the graph `adj` (Euclidean distance to `p` as the key; `p` first).
-fn region(pts: &[Point], adj: &[Vec<u32>], p: usize, k: usize, out: &mut Vec<u32>) {
+/// The neighbourhood of `p` (step 1 of [`denoise`]): a best-first search
+/// from `p` over the graph `adj` (the EMST), keyed by the Euclidean
+/// distance to `p` (`p` first, ties by index), grows the region one point at
+/// a time; it stops at the first size `k >= MIN_NEIGHBOURS` whose covariance
+/// has eigenvalue ratio `<=` [`ELONGATION`], and otherwise, at
+/// [`MAX_NEIGHBOURS`] points (or when the search runs out), keeps the prefix
+/// with the smallest ratio (the most curve-like: growing further only adds
+/// curvature). `out` receives the region.
+fn neighbourhood(pts: &[Point], adj: &[Vec<u32>], p: usize, out: &mut Vec<u32>) {
+    use core::cmp::Reverse;
     use std::collections::BinaryHeap;
     out.clear();
+    let o = pts[p];
     let d2 = |q: usize| {
-        let (dx, dy) = (pts[q].x - pts[p].x, pts[q].y - pts[p].y);
+        let (dx, dy) = (pts[q].x - o.x, pts[q].y - o.y);
         dx * dx + dy * dy
     };
-    // Max-heap on the negated key; ties by index for determinism.
-    let mut heap: BinaryHeap<(core::cmp::Reverse<u64>, core::cmp::Reverse<u32>)> =
-        BinaryHeap::new();
+    // Min-heap on (distance, index); a non-negative f64 orders as its bits.
+    let mut heap: BinaryHeap<Reverse<(u64, u32)>> = BinaryHeap::new();
     let mut seen: Vec<u32> = vec![p as u32];
-    heap.push((core::cmp::Reverse(0), core::cmp::Reverse(p as u32)));
-    while let Some((_, core::cmp::Reverse(q))) = heap.pop() {
-        out.push(q);
-        if out.len() == k {
-            break;
-        }
-        for &r in &adj[q as usize] {
-            if !seen.contains(&r) {
-                seen.push(r);
-                // Non-negative f64 order is the order of its bits.
-                heap.push((
-                    core::cmp::Reverse(d2(r as usize).to_bits()),
-                    core::cmp::Reverse(r),
-                ));
-            }
-        }
-    }
-}
-
-/// The length of the shortest prefix of `nb` (at least [`MIN_NEIGHBOURS`])
-/// whose covariance has eigenvalue ratio `<=` [`ELONGATION`]; when none has,
-/// the prefix with the smallest ratio (the most curve-like; growing further
-/// only adds curvature).
-fn elongated_prefix(pts: &[Point], p: usize, nb: &[u32]) -> usize {
-    let o = pts[p];
+    heap.push(Reverse((0, p as u32)));
     let (mut sx, mut sy, mut sxx, mut sxy, mut syy) = (0.0, 0.0, 0.0, 0.0, 0.0);
-    let mut best = (f64::INFINITY, nb.len());
-    for (i, &q) in nb.iter().enumerate() {
+    let mut best = (f64::INFINITY, 0);
+    while let Some(Reverse((_, q))) = heap.pop() {
+        out.push(q);
         let (x, y) = (pts[q as usize].x - o.x, pts[q as usize].y - o.y);
         sx += x;
         sy += y;
         sxx += x * x;
         sxy += x * y;
         syy += y * y;
-        let k = (i + 1) as f64;
-        if i + 1 >= MIN_NEIGHBOURS {
-            let (cxx, cxy, cyy) = (
-                sxx / k - (sx / k).powi(2),
-                sxy / k - sx * sy / (k * k),
-                syy / k - (sy / k).powi(2),
-            );
-            let tr = cxx + cyy;
+        let k = out.len();
+        if k >= MIN_NEIGHBOURS {
+            let kf = k as f64;
+            let (mx, my) = (sx / kf, sy / kf);
+            let (cxx, cxy, cyy) = (sxx / kf - mx * mx, sxy / kf - mx * my, syy / kf - my * my);
             let disc = (0.25 * (cxx - cyy).powi(2) + cxy * cxy).sqrt();
-            let (l1, l2) = (0.5 * tr + disc, 0.5 * tr - disc);
+            let (l1, l2) = (0.5 * (cxx + cyy) + disc, 0.5 * (cxx + cyy) - disc);
             if l2 <= ELONGATION * l1 {
-                return i + 1;
+                return;
             }
             let r = l2 / l1;
             if r < best.0 {
-                best = (r, i + 1);
+                best = (r, k);
+            }
+        }
+        if k == MAX_NEIGHBOURS {
+            break;
+        }
+        for &r in &adj[q as usize] {
+            if !seen.contains(&r) {
+                seen.push(r);
+                heap.push(Reverse((d2(r as usize).to_bits(), r)));
             }
         }
     }
-    best.1
+    if best.1 > 0 {
+        out.truncate(best.1);
+    }
 }
 
 /// Moving-least-squares projection of `pts[p]` onto the quadratic fitted to
@@ -500,9 +495,8 @@ pub fn denoise(t: &Triangulation) -> Denoised {
     let mut nbs: Vec<Vec<u32>> = vec![Vec::new(); n];
     let mut buf = Vec::new();
     for &p in &verts {
-        region(pts, &adj, p, MAX_NEIGHBOURS, &mut buf);
-        let k = elongated_prefix(pts, p, &buf);
-        nbs[p] = buf[..k].to_vec();
+        neighbourhood(pts, &adj, p, &mut buf);
+        nbs[p] = buf.clone();
     }
     let mut cur: Vec<Point> = pts.to_vec();
     let mut sigma = vec![0.0; n];
@@ -512,8 +506,7 @@ pub fn denoise(t: &Triangulation) -> Denoised {
             let nb = &nbs[p];
             let collinear = nb.iter().all(|&q| {
                 nb.iter().all(|&r| {
-                    lune_predicates::orient2d(cur[p], cur[q as usize], cur[r as usize])
-                        == lune_predicates::Orientation::Collinear
+                    orient2d(cur[p], cur[q as usize], cur[r as usize]) == Orientation::Collinear
                 })
             });
             if collinear {
@@ -572,16 +565,42 @@ pub fn denoise(t: &Triangulation) -> Denoised {
     out
 }
 
+/// Taubin's smoothing weights `(lambda, mu)` of the last step of
+/// [`curve_noisy`] (G. Taubin, "A signal processing approach to fair surface
+/// design", SIGGRAPH 1995).
+pub const TAUBIN: (f64, f64) = (0.5, -0.53);
+
 /// Noisy samples: [`denoise`] (moving-least-squares projection and
-/// thinning), then [`curve`] on the kept, projected points. Returns the new
-/// points (inexact constructions; see [`Denoised::source`] for where each
-/// came from, through [`denoise`]) and the edges of [`curve`] on them.
-/// Duplicates are merged first (the first occurrence stands for all); a
-/// projected point that lands on another one is merged by the second
-/// triangulation and appears in no edge.
+/// thinning), then [`curve`] on the kept, projected points, then one Taubin
+/// smoothing pair along the result ([`TAUBIN`]): every vertex `p` of degree
+/// 2 with neighbours `a`, `b` moves to `p + w ((a + b)/2 - p)`, first with
+/// `w = 0.5` (shrinks), then, on the moved points, with `w = -0.53`
+/// (inflates back, so that convex parts do not shrink); ends, isolated
+/// points and vertices exactly collinear with their two neighbours (exact
+/// `orient2d`) stay. The edges are those [`curve`] found on the denoised points
+/// (the smoothing moves points, it decides nothing).
+///
+/// Returns the new points (inexact constructions; [`denoise`] says where
+/// each came from) and the edges on them. Duplicates are merged first (the
+/// first occurrence stands for all).
 ///
 /// # Errors
 /// As [`curve_points`].
+///
+/// # Example
+/// ```
+/// use lune_delaunay::Point;
+/// // A noisy circle: 48 points, radii alternating 0.97 and 1.03.
+/// let pts: Vec<Point> = (0..48)
+///     .map(|i| {
+///         let (a, r) = (i as f64 * std::f64::consts::TAU / 48.0, 1.0 + 0.03 * f64::from(i % 2 * 2 - 1));
+///         Point::new(r * a.cos(), r * a.sin())
+///     })
+///     .collect();
+/// let (q, e) = lune_reconstruct::curve::curve_noisy(&pts)?;
+/// assert_eq!(e.len(), q.len()); // one closed polygon
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn curve_noisy(points: &[Point]) -> Result<(Vec<Point>, Vec<Edge>), CurveError> {
     if points.is_empty() {
         return Ok((Vec::new(), Vec::new()));
@@ -590,5 +609,26 @@ pub fn curve_noisy(points: &[Point]) -> Result<(Vec<Point>, Vec<Edge>), CurveErr
         .map_err(|e| CurveError::Triangulation(e.to_string()))?;
     let d = denoise(&t);
     let edges = curve_points(&d.points)?;
-    Ok((d.points, edges))
+    let mut adj: Vec<Vec<usize>> = vec![Vec::new(); d.points.len()];
+    for &(a, b) in &edges {
+        adj[a].push(b);
+        adj[b].push(a);
+    }
+    let step = |src: &[Point], w: f64| -> Vec<Point> {
+        src.iter()
+            .enumerate()
+            .map(|(i, &p)| match adj[i][..] {
+                [a, b] if orient2d(src[a], p, src[b]) != Orientation::Collinear => {
+                    let (a, b) = (src[a], src[b]);
+                    Point::new(
+                        p.x + w * (0.5 * (a.x + b.x) - p.x),
+                        p.y + w * (0.5 * (a.y + b.y) - p.y),
+                    )
+                }
+                _ => p,
+            })
+            .collect()
+    };
+    let out = step(&step(&d.points, TAUBIN.0), TAUBIN.1);
+    Ok((out, edges))
 }

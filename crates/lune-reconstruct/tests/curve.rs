@@ -234,14 +234,19 @@ fn curve_noisy_degenerate_input() {
     assert_eq!(curve_noisy(&one), Ok((one.clone(), vec![])));
     let two = pts(&[[0.0, 0.0], [1.0, 0.0]]);
     assert_eq!(curve_noisy(&two), Ok((two.clone(), vec![(0, 1)])));
-    // Three points: too few for a fit, nothing moves.
+    // Three points: too few for a fit; the smoothing pulls the middle one
+    // toward the chord (0.1 -> 0.05, then inflated back to 0.0765), the ends stay.
     let three = pts(&[[0.0, 0.0], [1.0, 0.1], [2.0, 0.0]]);
-    assert_eq!(
-        curve_noisy(&three),
-        Ok((three.clone(), vec![(0, 1), (1, 2)]))
+    let (p, e) = curve_noisy(&three).unwrap();
+    assert_eq!(e, vec![(0, 1), (1, 2)]);
+    assert_eq!((p[0], p[2]), (three[0], three[2]));
+    assert!(
+        p[1].x == 1.0 && p[1].y > 0.07 && p[1].y < 0.08,
+        "{:?}",
+        p[1]
     );
-    // Collinear: every neighbourhood is exactly collinear, so no point moves
-    // and the output is the sorted path.
+    // Collinear: every neighbourhood is exactly collinear, so neither the
+    // projection nor the smoothing moves a point; the output is the sorted path.
     let line = pts(&[
         [3.0, 0.0],
         [0.0, 0.0],
@@ -413,7 +418,13 @@ proptest! {
         prop_assert!(q.iter().all(|c| c.x.is_finite() && c.y.is_finite()));
         prop_assert!(e.iter().all(|&(a, b)| a < b && b < q.len()));
         prop_assert!(degrees(q.len(), &e).iter().all(|&d| d <= 2));
-        // The reconstruction step is `curve` on the output points.
-        prop_assert_eq!(e, curve_points(&q).unwrap());
+        // The reconstruction step is `curve` on the denoised points (the
+        // smoothing after it moves points and decides nothing).
+        if !p.is_empty() {
+            let t = triangulate(&p, Algorithm::DivideAndConquer).unwrap();
+            let d = denoise(&t);
+            prop_assert_eq!(d.points.len(), q.len());
+            prop_assert_eq!(e, curve_points(&d.points).unwrap());
+        }
     }
 }
