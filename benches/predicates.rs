@@ -8,6 +8,13 @@
 //!   rounding away from the boundary, Kettner et al. 2008 style): `r` on the
 //!   rotated copy of `q` about `p`, on the Thales circle of `pq`, on the
 //!   beta-region boundary, triangles on a circle of radius `|pq|`, ...
+//! * `grid`: exact ties on a 1024×1024 integer grid, the ties a grid
+//!   triangulation and its graphs meet (collinear triples, the corners of
+//!   rectangles, `r` the rotated copy of `q` about `p`, `r` a corner of the
+//!   rectangle with diagonal `pq`).
+//!
+//! The `stages` group times the stages that may decline on each family: the
+//! error-free stage (every predicate) and the integer stage (`in_circle`).
 //!
 //! Timed per family: `full` (the predicate), and for the derived predicates
 //! also `filter` (the filter stage alone) and `exact` (the exact stage
@@ -150,6 +157,35 @@ fn near_cocircular(n: usize) -> Vec<[Point; 4]> {
     pts.chunks(4).map(|c| [c[0], c[1], c[2], c[3]]).collect()
 }
 
+/// Exact grid ties, `BATCH` of them: random integer points of a 1024² grid.
+fn grid_ties(seed: u64) -> GridTies {
+    let mut g = rng(SEED, seed as usize);
+    let mut int = || g.random_range(0..1024i32) as f64;
+    let mut t = GridTies::default();
+    for _ in 0..BATCH {
+        let (px, py, dx, dy) = (int(), int(), int() - 512.0, int() - 512.0);
+        let (p, q) = (Point::new(px, py), Point::new(px + dx, py + dy));
+        // Collinear: p, q, p + 2(q - p).
+        t.collinear.push([p, q, Point::new(px + 2.0 * dx, py + 2.0 * dy)]);
+        // Rectangle corners p, (qx, py), q, (px, qy): cocircular.
+        let (c1, c2) = (Point::new(q.x, p.y), Point::new(p.x, q.y));
+        t.rectangle.push([p, c1, q, c2]);
+        // |p - q| = |p - r| with r = p + rot90(q - p).
+        t.rotated.push([p, q, Point::new(px - dy, py + dx)]);
+        // r a corner of the rectangle with diagonal pq: on the Thales circle.
+        t.thales.push([p, q, c1]);
+    }
+    t
+}
+
+#[derive(Default)]
+struct GridTies {
+    collinear: Vec<[Point; 3]>,
+    rectangle: Vec<[Point; 4]>,
+    rotated: Vec<[Point; 3]>,
+    thales: Vec<[Point; 3]>,
+}
+
 fn random_tuples<const K: usize>(seed: u64) -> Vec<[Point; K]> {
     let pts = uniform(K * BATCH, seed);
     pts.chunks(K)
@@ -226,15 +262,25 @@ fn bench_family<T: Copy>(
 fn predicates(c: &mut Criterion) {
     let base = uniform(2 * BATCH, SEED);
 
-    // orient2d and in_circle: robust's adaptive predicates, full calls only.
+    // orient2d and in_circle: filter, error-free (and integer) stages, then
+    // robust's adaptive predicates; full calls here, stages in `stages`.
+    let grid = grid_ties(11);
     let r3 = random_tuples::<3>(1);
-    for (family, v) in [("random", r3.clone()), ("near", kettner(BATCH))] {
+    for (family, v) in [
+        ("random", r3.clone()),
+        ("near", kettner(BATCH)),
+        ("grid", grid.collinear.clone()),
+    ] {
         bench_full(c, "orient2d", family, &v, |[a, b, d]| {
             lp::orient2d(a, b, d) as u8
         });
     }
     let r4 = random_tuples::<4>(2);
-    for (family, v) in [("random", r4.clone()), ("near", near_cocircular(BATCH))] {
+    for (family, v) in [
+        ("random", r4.clone()),
+        ("near", near_cocircular(BATCH)),
+        ("grid", grid.rectangle.clone()),
+    ] {
         bench_full(c, "in_circle", family, &v, |[a, b, d, e]| {
             lp::in_circle(a, b, d, e) as u8
         });
@@ -244,7 +290,11 @@ fn predicates(c: &mut Criterion) {
     }
 
     type T3 = [Point; 3];
-    for (family, v) in [("random", r3.clone()), ("near", near_ties_rotated(&base))] {
+    for (family, v) in [
+        ("random", r3.clone()),
+        ("near", near_ties_rotated(&base)),
+        ("grid", grid.rotated.clone()),
+    ] {
         bench_family(
             c,
             "compare_distance",
@@ -258,7 +308,11 @@ fn predicates(c: &mut Criterion) {
             lp::lune_side(p, q, r) as u8
         });
     }
-    for (family, v) in [("random", r3.clone()), ("near", near_thales(&base))] {
+    for (family, v) in [
+        ("random", r3.clone()),
+        ("near", near_thales(&base)),
+        ("grid", grid.thales.clone()),
+    ] {
         bench_family(
             c,
             "diametral_side",
@@ -329,6 +383,68 @@ fn predicates(c: &mut Criterion) {
     }
 }
 
+/// Times a stage that may decline; prints how often it answers first.
+fn bench_stage<T: Copy>(
+    c: &mut Criterion,
+    name: &str,
+    family: &str,
+    inputs: &[T],
+    stage: impl Fn(T) -> Option<Ordering>,
+) {
+    let answered = inputs.iter().filter(|&&t| stage(t).is_some()).count();
+    eprintln!(
+        "stage-rate {name}/{family}: answers {answered}/{} calls",
+        inputs.len()
+    );
+    let mut group = c.benchmark_group(format!("stages/{name}"));
+    group.throughput(Throughput::Elements(inputs.len() as u64));
+    group.bench_function(family, |b| {
+        b.iter(|| {
+            inputs
+                .iter()
+                .map(|&t| stage(black_box(t)).map_or(3, |o| o as i8 as u32))
+                .sum::<u32>()
+        })
+    });
+    group.finish();
+}
+
+/// The stages between the filter and the fallback, on the families they are for.
+fn stage_benches(c: &mut Criterion) {
+    let grid = grid_ties(11);
+    let base = uniform(2 * BATCH, SEED);
+    type T3 = [Point; 3];
+    type T4 = [Point; 4];
+    bench_stage(c, "orient2d_error_free", "grid", &grid.collinear, |[a, b, d]: T3| {
+        stages::orient2d_error_free(a, b, d)
+    });
+    for (family, v) in [
+        ("grid", grid.rectangle.clone()),
+        ("near", near_cocircular(BATCH)),
+    ] {
+        bench_stage(c, "in_circle_filter", family, &v, |[a, b, d, e]: T4| {
+            stages::in_circle_filter(a, b, d, e)
+        });
+        bench_stage(c, "in_circle_error_free", family, &v, |[a, b, d, e]: T4| {
+            stages::in_circle_error_free(a, b, d, e)
+        });
+        bench_stage(c, "in_circle_integer", family, &v, |[a, b, d, e]: T4| {
+            stages::in_circle_integer(a, b, d, e)
+        });
+    }
+    for (family, v) in [
+        ("grid", grid.rotated.clone()),
+        ("near", near_ties_rotated(&base)),
+    ] {
+        bench_stage(c, "lengths_error_free", family, &v, |[p, q, r]: T3| {
+            stages::lengths_error_free(p, q, p, r)
+        });
+    }
+    bench_stage(c, "dot_error_free", "grid", &grid.thales, |[p, q, r]: T3| {
+        stages::dot_error_free(r, p, q)
+    });
+}
+
 fn config() -> Criterion {
     Criterion::default()
         .warm_up_time(Duration::from_millis(500))
@@ -336,5 +452,5 @@ fn config() -> Criterion {
         .sample_size(20)
 }
 
-criterion_group! { name = benches; config = config(); targets = predicates }
+criterion_group! { name = benches; config = config(); targets = predicates, stage_benches }
 criterion_main!(benches);

@@ -90,27 +90,32 @@ fn coord(p: Point) -> robust::Coord<f64> {
 /// J. R. Shewchuk, DCG 18(3):305–363, 1997.
 #[inline]
 pub fn orient2d(a: Point, b: Point, c: Point) -> Orientation {
-    let (acx, bcy) = (a.x - c.x, b.y - c.y);
-    let (acy, bcx) = (a.y - c.y, b.x - c.x);
-    let detleft = acx * bcy;
-    let detright = acy * bcx;
+    // The expression as `robust` writes it; the differences are recomputed
+    // out of line (keeps this path as small as robust's).
+    let detleft = (a.x - c.x) * (b.y - c.y);
+    let detright = (a.y - c.y) * (b.x - c.x);
     let det = detleft - detright;
-    let sign = match certified_sign(det, detleft.abs() + detright.abs(), ORIENT_ERRBOUND_A) {
-        Some(sign) => sign,
-        None => orient2d_exact(a, b, c, [acx, bcy, acy, bcx], det),
-    };
-    match sign {
-        Ordering::Greater => Orientation::CounterClockwise,
-        Ordering::Less => Orientation::Clockwise,
-        Ordering::Equal => Orientation::Collinear,
+    let bound = ORIENT_ERRBOUND_A * (detleft.abs() + detright.abs());
+    if det > bound {
+        Orientation::CounterClockwise
+    } else if -det > bound {
+        Orientation::Clockwise
+    } else {
+        orient2d_exact(a, b, c, det)
     }
 }
 
 /// The stages after the filter, out of line so that the filtered path stays small.
 #[inline(never)]
-fn orient2d_exact(a: Point, b: Point, c: Point, d: [f64; 4], det: f64) -> Ordering {
-    orient_error_free(a, b, c, d, det)
-        .unwrap_or_else(|| robust_sign(robust::orient2d(coord(a), coord(b), coord(c))))
+fn orient2d_exact(a: Point, b: Point, c: Point, det: f64) -> Orientation {
+    let d = [a.x - c.x, b.y - c.y, a.y - c.y, b.x - c.x];
+    let sign = orient_error_free(a, b, c, d, det)
+        .unwrap_or_else(|| robust_sign(robust::orient2d(coord(a), coord(b), coord(c))));
+    match sign {
+        Ordering::Greater => Orientation::CounterClockwise,
+        Ordering::Less => Orientation::Clockwise,
+        Ordering::Equal => Orientation::Collinear,
+    }
 }
 
 /// The error-free stage of [`orient2d`], given the four differences
