@@ -51,7 +51,7 @@ use lune_predicates::compare_lengths;
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn emst(t: &Triangulation) -> Graph {
-    let sc = fused::scan(t, RngTest::Urquhart, false);
-    let tree = sc.emst_edges(t.points(), URQ, t.num_vertices());
+    let mut sc = fused::scan(t, RngTest::Urquhart);
+    let tree = sc.emst_edges(t.points(), URQ, t.num_vertices(), false);
     Graph::from_edges(fused::is_vertex(t), tree)
 }

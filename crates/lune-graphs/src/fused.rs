@@ -1,22 +1,24 @@
-//! The fast path of Gabriel, RNG, NNG and EMST: one sequential pass over the
-//! quad-edge's undirected edges, then per-edge flags, then ONE counting sort
-//! of the Gabriel edges from which every requested graph is read off.
+//! The fast path of RNG, EMST and [`crate::proximity_graphs`]: one
+//! sequential pass over the quad-edge's undirected edges, per-edge flags,
+//! Kruskal, and ONE counting sort of the Gabriel edges from which Gabriel,
+//! RNG and NNG are read off.
 //!
 //! ```text
-//!   scan          per Delaunay edge ab (storage order, spatially coherent):
-//!                   apexes c, d through onext; Gabriel test on c, d
-//!                   Gabriel edge → key = fl(|ab|²), offers to the NNG minima,
-//!                   Urquhart apex test, 60° certificate, complete search
-//!   nng flags     per Gabriel edge: tied with the exact nearest of an end?
+//!   scan          per Delaunay edge ab (storage order, spatially coherent),
+//!                 in chunks: gather the apexes c, d (onext), then the
+//!                 points, then test: Gabriel on c, d; key = fl(|ab|²);
+//!                 Urquhart apex test; 60° certificate; complete search
 //!   kruskal       radix order of the candidates' keys (the edge rides
-//!                 along), exact fix-up of near ties, union–find
+//!                 along), exact fix-up of near ties, union–find; the first
+//!                 tree edge at each vertex is a nearest neighbour
+//!   nng flags     per Urquhart edge: exactly as long as the nearest
+//!                 neighbour of one of its ends?
 //!   emit          counting sort by the smaller input index, once; Gabriel,
 //!                 RNG and NNG are filtered copies of that sorted list
 //! ```
 //!
-//! Every MST lies in the RNG, every NNG edge too, and the RNG lies in the
-//! Gabriel graph, so the Gabriel edges carry all four graphs: one sort serves
-//! them all.
+//! Every NNG edge lies in the RNG and the RNG in the Gabriel graph, so the
+//! Gabriel edges carry all three graphs: one sort serves them.
 //!
 //! # The float key and what it may decide
 //! `key = fl(fl(dx²) + fl(dy²))` with `dx = fl(b.x - a.x)`, `dy = fl(b.y - a.y)`.
@@ -50,8 +52,6 @@ pub(crate) const URQ: u8 = 8;
 /// How much of the RNG test the scan runs.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum RngTest {
-    /// None (Gabriel or NNG alone).
-    Skip,
     /// The Urquhart apex test only: the [`URQ`] flag (EMST candidates).
     Urquhart,
     /// The complete RNG test: [`URQ`] and [`RNG`].
@@ -109,22 +109,13 @@ impl Nearest {
         }
     }
 
-    /// Offer `b` (at key `k`) as nearest neighbour of `a`. Invariant: `nbr[a]`
-    /// is an exact nearest neighbour among the offers so far (the first of
-    /// tied ones), `key[a]` its key.
+    /// Record `b` (at key `k`) as the nearest neighbour of `a` unless `a`
+    /// has one (the first call for `a` must bring an exact nearest one).
     #[inline]
-    fn offer(&mut self, pts: &[Point], a: usize, b: u32, k: f64) {
-        let cur = self.nbr[a];
-        let better = cur == NONE || {
-            let kc = self.key[a];
-            certainly_shorter(k, kc)
-                || (!certainly_shorter(kc, k)
-                    && compare_distance(pts[a], pts[b as usize], pts[cur as usize])
-                        == Ordering::Less)
-        };
-        if better {
-            self.nbr[a] = b;
-            self.key[a] = k;
+    fn first(&mut self, a: u32, b: u32, k: f64) {
+        if self.nbr[a as usize] == NONE {
+            self.nbr[a as usize] = b;
+            self.key[a as usize] = k;
         }
     }
 
@@ -183,17 +174,15 @@ fn left_apex(t: &Triangulation, e: EdgeRef) -> u32 {
 /// leave the scan waiting on memory).
 const CHUNK: usize = 256;
 
-/// One pass over the Delaunay edges: the Gabriel edges, their keys, the RNG
-/// flags (per `rng`) and, if `nng`, the exact nearest neighbour of every
-/// vertex (resolved into [`NNG`] flags by [`Scanned::flag_nng`]).
-pub(crate) fn scan(t: &Triangulation, rng: RngTest, nng: bool) -> Scanned {
+/// One pass over the Delaunay edges: the Gabriel edges, their keys, and the
+/// [`URQ`] and (per `rng`) [`RNG`] flags.
+pub(crate) fn scan(t: &Triangulation, rng: RngTest) -> Scanned {
     let pts = t.points();
     // About 2/3 of the Delaunay edges are Gabriel for uniform points.
     let cap = t.num_edges() - t.num_edges() / 3 + 8;
     let mut edges: Vec<(u32, u32)> = Vec::with_capacity(cap);
     let mut keys = Vec::with_capacity(cap);
     let mut flags = Vec::with_capacity(cap);
-    let mut nearest = nng.then(|| Nearest::new(pts.len()));
     let mut search = (rng == RngTest::Complete).then(|| DiskSearch::new(pts.len()));
     let mut quads = t.edge_refs();
     let mut ids: Vec<(EdgeRef, [u32; 4])> = Vec::with_capacity(CHUNK);
@@ -210,7 +199,6 @@ pub(crate) fn scan(t: &Triangulation, rng: RngTest, nng: bool) -> Scanned {
         }
         geo.clear();
         geo.extend(ids.iter().map(|(_, v)| v.map(pt)));
-        let first_new = edges.len();
         for (&(e, v), &[pa, pb, pc, pd]) in ids.iter().zip(&geo) {
             let c = (v[2] != NO_APEX).then_some(pc);
             let d = (v[3] != NO_APEX).then_some(pd);
@@ -218,7 +206,7 @@ pub(crate) fn scan(t: &Triangulation, rng: RngTest, nng: bool) -> Scanned {
                 continue;
             }
             let mut f = 0;
-            if (rng != RngTest::Skip || nng) && !in_lune(pa, pb, c) && !in_lune(pa, pb, d) {
+            if !in_lune(pa, pb, c) && !in_lune(pa, pb, d) {
                 f |= URQ;
                 if let Some(s) = search.as_mut() {
                     if (half_lune_covered(pa, pb, c) && half_lune_covered(pa, pb, d))
@@ -232,37 +220,26 @@ pub(crate) fn scan(t: &Triangulation, rng: RngTest, nng: bool) -> Scanned {
             keys.push(key(pa, pb));
             flags.push(f);
         }
-        if let Some(nr) = nearest.as_mut() {
-            // Every NNG edge is an RNG edge, so it passes the Urquhart test.
-            for ((&(a, b), &k), _) in edges[first_new..]
-                .iter()
-                .zip(&keys[first_new..])
-                .zip(&flags[first_new..])
-                .filter(|(_, &f)| f & URQ != 0)
-            {
-                nr.offer(pts, a as usize, b, k);
-                nr.offer(pts, b as usize, a, k);
-            }
-        }
     }
     Scanned {
         edges,
         keys,
         flags,
-        nearest,
+        nearest: None,
     }
 }
 
 impl Scanned {
     /// Set [`NNG`] on every edge tied with the nearest neighbour of one of
-    /// its ends (all ties kept). Requires `scan(.., nng = true)`.
+    /// its ends (all ties kept). Requires [`Scanned::emst_edges`] with
+    /// `nearest` first.
     pub(crate) fn flag_nng(&mut self, pts: &[Point]) {
         let nr = self
             .nearest
             .as_ref()
-            .expect("flag_nng needs the nearest neighbours of the scan");
+            .expect("flag_nng needs the nearest neighbours from emst_edges");
         for ((&(a, b), &k), f) in self.edges.iter().zip(&self.keys).zip(&mut self.flags) {
-            // Only Urquhart edges were offered (every NNG edge is one).
+            // Every NNG edge is an RNG edge, hence an Urquhart one.
             if *f & URQ != 0 && (nr.tied(pts, a as usize, b, k) || nr.tied(pts, b as usize, a, k)) {
                 *f |= NNG;
             }
@@ -271,11 +248,19 @@ impl Scanned {
 
     /// Kruskal over the edges flagged `candidates` ([`RNG`] or [`URQ`]: both
     /// hold every MST) in exact length order: the tree edges.
+    ///
+    /// With `nearest`, also record for every vertex the FIRST tree edge at
+    /// it in that order: its shortest tree edge, which reaches a nearest
+    /// neighbour (every MST holds, at each vertex `p`, an edge as short as
+    /// `p`'s nearest-neighbour distance: otherwise adding `pn` and removing
+    /// the tree edge at `p` on the cycle would give a shorter tree), for
+    /// [`Scanned::flag_nng`].
     pub(crate) fn emst_edges(
-        &self,
+        &mut self,
         pts: &[Point],
         candidates: u8,
         num_vertices: usize,
+        nearest: bool,
     ) -> Vec<(u32, u32)> {
         let rec: Vec<u128> = self
             .edges
@@ -288,15 +273,21 @@ impl Scanned {
         let mut uf = UnionFind::new(pts.len());
         let mut left = num_vertices.saturating_sub(1);
         let mut tree = Vec::with_capacity(left);
-        for (a, b) in length_order(pts, rec) {
+        let mut near = nearest.then(|| Nearest::new(pts.len()));
+        for (a, b, k) in length_order(pts, rec) {
             if left == 0 {
                 break;
             }
             if uf.union(a, b) {
                 tree.push((a, b));
                 left -= 1;
+                if let Some(nr) = near.as_mut() {
+                    nr.first(a, b, k);
+                    nr.first(b, a, k);
+                }
             }
         }
+        self.nearest = near;
         tree
     }
 
@@ -400,7 +391,8 @@ pub(crate) fn record(k: f64, a: u32, b: u32) -> u128 {
     u128::from(k.to_bits()) << 64 | u128::from(a) << 32 | u128::from(b)
 }
 
-/// The edges of `rec` (see [`record`]) sorted by EXACT length, ties by `(a, b)`.
+/// The edges of `rec` (see [`record`]) with their keys, sorted by EXACT
+/// length, ties by `(a, b)`.
 ///
 /// 1. LSD radix sort (11-bit digits, constant digits skipped) by the top 32
 ///    bits of the key's bit pattern (its `prefix`): keys are `≥ +0.0` (sums
@@ -413,7 +405,7 @@ pub(crate) fn record(k: f64, a: u32, b: u32) -> u128 {
 ///    is exactly shorter than every edge after it.
 /// 3. Sort each run of two or more by (exact length, edge): the keys decide
 ///    when certain, [`compare_lengths`] otherwise.
-pub(crate) fn length_order(pts: &[Point], mut rec: Vec<u128>) -> Vec<(u32, u32)> {
+pub(crate) fn length_order(pts: &[Point], mut rec: Vec<u128>) -> Vec<(u32, u32, f64)> {
     radix_sort_high(&mut rec);
     let prefix = |x: u128| (x >> 96) as u32;
     let edge = |x: u128| ((x >> 32) as u32, x as u32);
@@ -450,7 +442,12 @@ pub(crate) fn length_order(pts: &[Point], mut rec: Vec<u128>) -> Vec<(u32, u32)>
             run_max = run_max.max(k(rec[i]));
         }
     }
-    rec.into_iter().map(edge).collect()
+    rec.into_iter()
+        .map(|x| {
+            let (a, b) = edge(x);
+            (a, b, k(x))
+        })
+        .collect()
 }
 
 /// Stable LSD radix sort of `v` by its top 32 bits (three digits of 11, 11
@@ -509,6 +506,9 @@ mod tests {
             .map(|&(a, b)| record(key(pts[a as usize], pts[b as usize]), a, b))
             .collect();
         length_order(pts, rec)
+            .into_iter()
+            .map(|(a, b, _)| (a, b))
+            .collect()
     }
 
     /// Segments from point 0 to each other point.

@@ -58,9 +58,9 @@ pub struct ProximityGraphs {
 /// ```
 pub fn proximity_graphs(t: &Triangulation) -> ProximityGraphs {
     let pts = t.points();
-    let mut sc = fused::scan(t, RngTest::Complete, true);
+    let mut sc = fused::scan(t, RngTest::Complete);
+    let tree = sc.emst_edges(pts, RNG, t.num_vertices(), true);
     sc.flag_nng(pts);
-    let tree = sc.emst_edges(pts, RNG, t.num_vertices());
     let mut g = sc.graphs(t, &[None, Some(RNG), Some(NNG)]).into_iter();
     let mut next = || g.next().expect("three graphs asked, three built");
     let (gabriel, rng, nng) = (next(), next(), next());

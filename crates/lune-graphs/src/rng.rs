@@ -59,5 +59,5 @@ use lune_predicates::{compare_distance, lune_side};
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn rng(t: &Triangulation) -> Graph {
-    fused::scan(t, RngTest::Complete, false).graph(t, Some(RNG))
+    fused::scan(t, RngTest::Complete).graph(t, Some(RNG))
 }
