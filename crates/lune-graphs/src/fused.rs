@@ -93,10 +93,10 @@ pub(crate) struct Scanned {
     nearest: Option<Nearest>,
 }
 
-/// Per input index: an exact nearest neighbour among the offered edges.
+/// Per input index: an exact nearest neighbour (from Kruskal) and its key.
 struct Nearest {
-    nbr: Vec<u32>,
-    key: Vec<f64>,
+    /// `(nbr, key)` per vertex, side by side: one cache line per look-up.
+    near: Vec<(u32, f64)>,
 }
 
 const NONE: u32 = u32::MAX;
@@ -104,8 +104,7 @@ const NONE: u32 = u32::MAX;
 impl Nearest {
     fn new(n: usize) -> Self {
         Nearest {
-            nbr: vec![NONE; n],
-            key: vec![f64::INFINITY; n],
+            near: vec![(NONE, f64::INFINITY); n],
         }
     }
 
@@ -113,19 +112,19 @@ impl Nearest {
     /// has one (the first call for `a` must bring an exact nearest one).
     #[inline]
     fn first(&mut self, a: u32, b: u32, k: f64) {
-        if self.nbr[a as usize] == NONE {
-            self.nbr[a as usize] = b;
-            self.key[a as usize] = k;
+        let slot = &mut self.near[a as usize];
+        if slot.0 == NONE {
+            *slot = (b, k);
         }
     }
 
     /// Is `b` (at key `k`) a nearest neighbour of `a` (exactly as close as
-    /// `nbr[a]`)?
+    /// the recorded one)?
     #[inline]
     fn tied(&self, pts: &[Point], a: usize, b: u32, k: f64) -> bool {
-        let cur = self.nbr[a];
+        let (cur, kc) = self.near[a];
         cur == b
-            || (!certainly_shorter(self.key[a], k)
+            || (!certainly_shorter(kc, k)
                 && compare_distance(pts[a], pts[b as usize], pts[cur as usize]) == Ordering::Equal)
     }
 }
