@@ -14,7 +14,8 @@
 //!   rectangle with diagonal `pq`).
 //!
 //! The `stages` group times the stages that may decline on each family: the
-//! error-free stage (every predicate) and the integer stage (`in_circle`).
+//! error-free stage (every predicate) and the integer stage (`in_circle`,
+//! `compare_lengths`, the dot product).
 //!
 //! Timed per family: `full` (the predicate), and for the derived predicates
 //! also `filter` (the filter stage alone) and `exact` (the exact stage
@@ -438,6 +439,9 @@ fn stage_benches(c: &mut Criterion) {
     ] {
         bench_stage(c, "lengths_error_free", family, &v, |[p, q, r]: T3| {
             stages::lengths_error_free(p, q, p, r)
+        });
+        bench_stage(c, "lengths_integer", family, &v, |[p, q, r]: T3| {
+            stages::lengths_integer(p, q, p, r)
         });
     }
     bench_stage(c, "dot_error_free", "grid", &grid.thales, |[p, q, r]: T3| {

@@ -5,6 +5,7 @@ use crate::bounds::{certified_sign, BETA_CIRCLE_ERRBOUND, BETA_LUNE_ERRBOUND, DO
 use crate::distance::{compare_distance, dist2_exact, dist2_stack};
 use crate::errorfree::{Proof, Span};
 use crate::expansion::{Expansion, Stack};
+use crate::integer::quadratic_integer;
 use crate::point::Point;
 use core::cmp::Ordering;
 
@@ -53,10 +54,10 @@ pub fn dot_filter(o: Point, a: Point, b: Point) -> Option<Ordering> {
     certified_sign(t1 + t2, t1.abs() + t2.abs(), DOT_ERRBOUND)
 }
 
-/// Error-free stage of the dot-product sign (see [`crate::errorfree`]):
-/// four differences, two products, one sum.
+/// The four differences of `(a-o)·(b-o)`, the error-free proof of its `f64`
+/// evaluation (two products, one sum), and the evaluation.
 #[inline]
-pub fn dot_error_free(o: Point, a: Point, b: Point) -> Option<Ordering> {
+fn dot_proof(o: Point, a: Point, b: Point) -> (Proof, [f64; 4], f64) {
     let mut p = Proof::new();
     let (ax, bx) = (p.diff(a.x, o.x), p.diff(b.x, o.x));
     let (ay, by) = (p.diff(a.y, o.y), p.diff(b.y, o.y));
@@ -64,7 +65,30 @@ pub fn dot_error_free(o: Point, a: Point, b: Point) -> Option<Ordering> {
     let prod = p.leaves().mul(p.leaves());
     p.node(prod);
     p.node(prod.add(prod));
+    (p, [ax, bx, ay, by], det)
+}
+
+/// Error-free stage of the dot-product sign (see [`crate::errorfree`]).
+#[inline]
+pub fn dot_error_free(o: Point, a: Point, b: Point) -> Option<Ordering> {
+    let (p, _, det) = dot_proof(o, a, b);
     p.sign(det)
+}
+
+/// Integer stage of the dot-product sign (`integer.rs`): exact in `i128`
+/// when the four differences are exact and share a span of at most 62 bits.
+#[inline]
+pub fn dot_integer(o: Point, a: Point, b: Point) -> Option<Ordering> {
+    let (p, diffs, _) = dot_proof(o, a, b);
+    dot_integer_from(&p, diffs)
+}
+
+#[inline]
+fn dot_integer_from(p: &Proof, diffs: [f64; 4]) -> Option<Ordering> {
+    if !p.leaves_exact() {
+        return None;
+    }
+    quadratic_integer(diffs, p.leaves(), |[ax, bx, ay, by]| ax * bx + ay * by)
 }
 
 /// The exact dot product `(a-o)·(b-o)` on the stack (at most 16 components).
@@ -87,7 +111,10 @@ pub fn dot_exact(o: Point, a: Point, b: Point) -> Ordering {
 
 #[inline(never)]
 fn dot_after_filter(o: Point, a: Point, b: Point) -> Ordering {
-    dot_error_free(o, a, b).unwrap_or_else(|| dot_exact(o, a, b))
+    let (p, diffs, det) = dot_proof(o, a, b);
+    p.sign(det)
+        .or_else(|| dot_integer_from(&p, diffs))
+        .unwrap_or_else(|| dot_exact(o, a, b))
 }
 
 #[inline]

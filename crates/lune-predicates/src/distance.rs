@@ -3,6 +3,7 @@
 use crate::bounds::{certified_sign, DIST2_ERRBOUND};
 use crate::errorfree::Proof;
 use crate::expansion::{Expansion, Stack};
+use crate::integer::quadratic_integer;
 use crate::point::Point;
 use core::cmp::Ordering;
 
@@ -21,12 +22,11 @@ pub(crate) fn dist2_exact(a: Point, b: Point) -> Expansion {
     Expansion::from_stack(&dist2_stack(a, b))
 }
 
-/// Error-free stage of [`compare_lengths`] (see [`crate::errorfree`]): the
-/// sign of `|a-b|² - |c-d|²` when its `f64` evaluation is proven exact, else
-/// `None`. Four differences of common span `D`: squares `D²`, the two
-/// lengths one bit more, their difference one more.
+/// The four differences of `|a-b|² - |c-d|²`, the error-free proof of its
+/// `f64` evaluation, and the evaluation. Four differences of common span
+/// `D`: squares `D²`, the two lengths one bit more, their difference one more.
 #[inline]
-pub fn lengths_error_free(a: Point, b: Point, c: Point, d: Point) -> Option<Ordering> {
+fn lengths_proof(a: Point, b: Point, c: Point, d: Point) -> (Proof, [f64; 4], f64) {
     let mut p = Proof::new();
     let (x1, y1) = (p.diff(a.x, b.x), p.diff(a.y, b.y));
     let (x2, y2) = (p.diff(c.x, d.x), p.diff(c.y, d.y));
@@ -36,7 +36,35 @@ pub fn lengths_error_free(a: Point, b: Point, c: Point, d: Point) -> Option<Orde
     p.node(sq);
     p.node(len);
     p.node(len.add(len));
+    (p, [x1, y1, x2, y2], det)
+}
+
+/// Error-free stage of [`compare_lengths`] (see [`crate::errorfree`]): the
+/// sign of `|a-b|² - |c-d|²` when its `f64` evaluation is proven exact, else
+/// `None`.
+#[inline]
+pub fn lengths_error_free(a: Point, b: Point, c: Point, d: Point) -> Option<Ordering> {
+    let (p, _, det) = lengths_proof(a, b, c, d);
     p.sign(det)
+}
+
+/// Integer stage of [`compare_lengths`] (`integer.rs`): the exact sign in
+/// `i128` when the four differences are exact and share a span of at most
+/// 62 bits, else `None`.
+#[inline]
+pub fn lengths_integer(a: Point, b: Point, c: Point, d: Point) -> Option<Ordering> {
+    let (p, diffs, _) = lengths_proof(a, b, c, d);
+    lengths_integer_from(&p, diffs)
+}
+
+#[inline]
+fn lengths_integer_from(p: &Proof, diffs: [f64; 4]) -> Option<Ordering> {
+    if !p.leaves_exact() {
+        return None;
+    }
+    quadratic_integer(diffs, p.leaves(), |[x1, y1, x2, y2]| {
+        (x1 * x1 + y1 * y1) - (x2 * x2 + y2 * y2)
+    })
 }
 
 /// Filter stage of [`compare_lengths`]: the sign of `|a-b|² - |c-d|²` when the
@@ -60,7 +88,10 @@ pub fn lengths_exact(a: Point, b: Point, c: Point, d: Point) -> Ordering {
 /// The stages after the filter, out of line so that the filtered path stays small.
 #[inline(never)]
 fn lengths_after_filter(a: Point, b: Point, c: Point, d: Point) -> Ordering {
-    lengths_error_free(a, b, c, d).unwrap_or_else(|| lengths_exact(a, b, c, d))
+    let (p, diffs, det) = lengths_proof(a, b, c, d);
+    p.sign(det)
+        .or_else(|| lengths_integer_from(&p, diffs))
+        .unwrap_or_else(|| lengths_exact(a, b, c, d))
 }
 
 /// Compares the lengths of the segments `ab` and `cd`.

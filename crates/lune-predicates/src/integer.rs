@@ -1,6 +1,7 @@
-//! The integer stage of `in_circle`: the exact determinant in 256-bit
-//! integer arithmetic when the six coordinate differences are exact and
-//! share a span of at most 62 bits.
+//! The integer stage: the exact polynomial in integer arithmetic when the
+//! coordinate differences are exact and share a span of at most 62 bits
+//! (`in_circle` in 256-bit integers; the degree-2 `compare_lengths` and dot
+//! product in `i128`).
 //!
 //! Near-cocircular input (points on a circle, the 10^5-point circle row of
 //! the benchmarks) defeats both the filter and the error-free stage: the
@@ -19,7 +20,9 @@
 //! are below `2^125` (exact `i128`), their products below `2^250`, and the
 //! sum of three below `2^252`, exact in the 256-bit two's-complement type
 //! below. The integer determinant is the real one divided by `2^(4g) > 0`,
-//! so its sign is the exact sign. No rounding happens anywhere; the
+//! so its sign is the exact sign. The degree-2 forms (`|a-b|² - |c-d|²`,
+//! `(a-o)·(b-o)`) are sums of at most four products below `2^124`, exact in
+//! `i128`. No rounding happens anywhere; the
 //! conversion from `f64` to the integer `n` is a shift of the significand
 //! (exact because `n·2^g` is the `f64`'s value and `|n| < 2^62`).
 //!
@@ -135,6 +138,23 @@ pub(crate) fn in_circle_integer(diffs: [f64; 6], span: Span) -> Option<Ordering>
         .add(I256::mul(blift, ca))
         .add(I256::mul(clift, ab));
     Some(det.sign())
+}
+
+/// The exact sign of a degree-2 form `f` of four exact differences of
+/// common span `span` (each integer below `2^62`, `f` a signed sum of at
+/// most four products of two of them), or `None` if the span is wider than
+/// 62 bits. The caller has checked that the differences are exact.
+#[inline]
+pub(crate) fn quadratic_integer(
+    diffs: [f64; 4],
+    span: Span,
+    f: impl Fn([i128; 4]) -> i128,
+) -> Option<Ordering> {
+    if span.width() > 62 {
+        return None;
+    }
+    let g = span.lo();
+    Some(f(diffs.map(|x| to_int(x, g) as i128)).cmp(&0))
 }
 
 #[cfg(test)]

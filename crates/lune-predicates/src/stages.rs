@@ -25,9 +25,9 @@ pub use crate::basic::{
 pub use crate::circumradius::{circumradius_error_free, circumradius_exact, circumradius_filter};
 pub use crate::disk::{
     beta_circle_error_free, beta_circle_exact, beta_circle_filter, beta_lune_error_free,
-    beta_lune_exact, beta_lune_filter, dot_error_free, dot_exact, dot_filter,
+    beta_lune_exact, beta_lune_filter, dot_error_free, dot_exact, dot_filter, dot_integer,
 };
 pub use crate::distance::{
     distance_to_error_free, distance_to_exact, distance_to_filter, lengths_error_free,
-    lengths_exact, lengths_filter,
+    lengths_exact, lengths_filter, lengths_integer,
 };

@@ -121,26 +121,31 @@ fn subnormal_coordinates_are_rescaled() {
 }
 
 /// Outside the domain the arithmetic underflows: the squares of subnormal
-/// differences are 0, so the unscaled comparison says `Equal`; this is why
+/// values are 0, so the unscaled comparison says `Equal`; this is why
 /// callers check the domain once (the triangulation does) and rescale.
+/// (`compare_distance` on the same points happens to be right: its integer
+/// stage, which checks its own range, answers. `compare_distance_to`'s
+/// expansions underflow.)
 #[test]
 fn subnormal_squares_underflow_outside_the_domain() {
     let u = f64::from_bits(1);
-    let (o, q, r) = (p(0., 0.), p(3. * u, 0.), p(2. * u, 2. * u));
+    let (c, x, r) = (p(0., 0.), p(3. * u, 0.), 2. * u);
     assert_eq!(
-        oracle::compare_distance(arr(o), arr(q), arr(r)),
+        oracle::compare_distance_to(arr(c), r, arr(x)),
         Ordering::Greater
     );
     assert_eq!(
-        lp::compare_distance(o, q, r),
+        lp::compare_distance_to(c, r, x),
         Ordering::Equal,
         "unscaled subnormals underflow"
     );
-    let s = Scale::for_points(&[o, q, r], 2).unwrap();
+    let s = Scale::for_points(&[c, x, p(r, 0.)], 2).unwrap();
     assert_eq!(
-        lp::compare_distance(s.apply(o), s.apply(q), s.apply(r)),
+        lp::compare_distance_to(s.apply(c), s.apply_value(r), s.apply(x)),
         Ordering::Greater
     );
+    let q = p(2. * u, 2. * u);
+    assert_eq!(lp::compare_distance(c, x, q), Ordering::Greater);
 }
 
 #[test]

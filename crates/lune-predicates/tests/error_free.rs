@@ -413,3 +413,49 @@ fn in_circle_integer_stage_declines_wide_or_inexact_differences() {
         }
     }
 }
+
+#[test]
+fn lengths_and_dot_integer_stages_answer_near_ties_exactly() {
+    // r = fl(p + perp(q - p)) on points of [1, 2)²: the differences are
+    // exact (Sterbenz), the float evaluation rounds, so the error-free stage
+    // declines and the integer stage decides, exactly.
+    let pts: Vec<[f64; 2]> = unit_circle(200)
+        .into_iter()
+        .map(|[x, y]| [1.5 + 0.49 * x, 1.5 + 0.49 * y])
+        .collect();
+    let (mut misses, mut answered) = (0, 0);
+    for w in pts.windows(2) {
+        let (p, q) = (w[0], w[1]);
+        let r = [p[0] - (q[1] - p[1]), p[1] + (q[0] - p[0])];
+        let (pp, pq, pr) = (pt(p), pt(q), pt(r));
+        if stages::lengths_filter(pp, pq, pp, pr).is_none() {
+            misses += 1;
+            if let Some(s) = stages::lengths_integer(pp, pq, pp, pr) {
+                answered += 1;
+                assert_eq!(s, oracle::compare_distance(p, q, r), "{p:?} {q:?} {r:?}");
+            }
+        }
+        if let Some(s) = stages::dot_integer(pr, pp, pq) {
+            assert_eq!(s, oracle::diametral_side(p, q, r));
+        }
+    }
+    assert!(misses > 50, "{misses} near-ties");
+    assert!(
+        2 * answered > misses,
+        "integer stage answered {answered} of {misses}"
+    );
+    // 1 and 2^62 as exact differences: 63 bits, declined.
+    let (o, one, far) = (
+        Point::new(0.0, 0.0),
+        Point::new(1.0, 0.0),
+        Point::new(pow2(62), 0.0),
+    );
+    assert_eq!(stages::lengths_integer(o, one, o, far), None);
+    assert_eq!(stages::dot_integer(o, one, far), None);
+    let far = Point::new(pow2(61), 0.0);
+    assert_eq!(
+        stages::lengths_integer(o, one, o, far),
+        Some(Ordering::Less)
+    );
+    assert_eq!(stages::dot_integer(o, one, far), Some(Ordering::Greater));
+}

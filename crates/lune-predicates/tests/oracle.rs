@@ -436,6 +436,7 @@ proptest! {
         prop_assert_eq!(lp::compare_distance(p, q, r), want);
         check_stages(stages::lengths_filter(p, q, p, r), stages::lengths_exact(p, q, p, r), want)?;
         check_error_free(stages::lengths_error_free(p, q, p, r), want)?;
+        check_error_free(stages::lengths_integer(p, q, p, r), want)?;
     }
 
     #[test]
@@ -446,6 +447,7 @@ proptest! {
         prop_assert_eq!(lp::compare_lengths(a, b, c, d), want);
         check_stages(stages::lengths_filter(a, b, c, d), stages::lengths_exact(a, b, c, d), want)?;
         check_error_free(stages::lengths_error_free(a, b, c, d), want)?;
+        check_error_free(stages::lengths_integer(a, b, c, d), want)?;
     }
 
     #[test]
@@ -456,6 +458,7 @@ proptest! {
         prop_assert_eq!(side_sign(lp::diametral_side(p, q, r)), want);
         check_stages(stages::dot_filter(r, p, q), stages::dot_exact(r, p, q), want)?;
         check_error_free(stages::dot_error_free(r, p, q), want)?;
+        check_error_free(stages::dot_integer(r, p, q), want)?;
         // angle_sign(r, p, q) is the same dot product read as an angle at r.
         prop_assert_eq!(lp::angle_sign(r, p, q), oracle::angle_sign(v[2], v[0], v[1]));
         prop_assert_eq!(lp::angle_sign(p, q, r), oracle::angle_sign(v[0], v[1], v[2]));

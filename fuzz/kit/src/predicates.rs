@@ -15,7 +15,10 @@
 //!    ORIGINAL points (sign invariance under positive power-of-two scaling is
 //!    part of what is tested).
 //! 3. Each derived predicate's filter stage, when it answers, and its exact
-//!    stage (`lune_predicates::stages`) agree with the oracle too.
+//!    stage (`lune_predicates::stages`) agree with the oracle too; so do the
+//!    stages that may decline, whenever they answer: the error-free stage of
+//!    every predicate, `in_circle`'s filter, and the integer stages
+//!    (`in_circle`, `compare_lengths`, the dot product).
 //! 4. `in_circle_perturbed` (distinct points) equals the oracle's perturbed
 //!    sign, agrees with `in_circle` off ties, and is never `On` for a
 //!    non-collinear `a, b, c`.
@@ -544,6 +547,57 @@ fn stage_signs(
     }
 }
 
+/// The stages that may decline (`None`), on scaled points: the error-free
+/// stage of every predicate, `in_circle`'s filter, the integer stages. The
+/// beta-lune disks are checked in [`check`] against their own oracle.
+fn declining_stages(
+    pred: Pred,
+    p: &[Point],
+    beta: f64,
+    radius: f64,
+    v: &[[f64; 2]],
+) -> Vec<(&'static str, Option<Ordering>)> {
+    match pred {
+        Pred::Orient2d => vec![("orient2d_error_free", stages::orient2d_error_free(p[0], p[1], p[2]))],
+        Pred::InCircle | Pred::InCirclePerturbed => vec![
+            ("in_circle_filter", stages::in_circle_filter(p[0], p[1], p[2], p[3])),
+            ("in_circle_error_free", stages::in_circle_error_free(p[0], p[1], p[2], p[3])),
+            ("in_circle_integer", stages::in_circle_integer(p[0], p[1], p[2], p[3])),
+        ],
+        Pred::CompareDistance => vec![
+            ("lengths_error_free", stages::lengths_error_free(p[0], p[1], p[0], p[2])),
+            ("lengths_integer", stages::lengths_integer(p[0], p[1], p[0], p[2])),
+        ],
+        Pred::CompareLengths => vec![
+            ("lengths_error_free", stages::lengths_error_free(p[0], p[1], p[2], p[3])),
+            ("lengths_integer", stages::lengths_integer(p[0], p[1], p[2], p[3])),
+        ],
+        Pred::DiametralSide => vec![
+            ("dot_error_free", stages::dot_error_free(p[2], p[0], p[1])),
+            ("dot_integer", stages::dot_integer(p[2], p[0], p[1])),
+        ],
+        Pred::AngleSign => vec![
+            ("dot_error_free", stages::dot_error_free(p[0], p[1], p[2])),
+            ("dot_integer", stages::dot_integer(p[0], p[1], p[2])),
+        ],
+        Pred::CompareDistanceTo => vec![(
+            "distance_to_error_free",
+            stages::distance_to_error_free(p[0], radius, p[1]),
+        )],
+        Pred::CompareCircumradius if lp::orient2d(p[0], p[1], p[2]) != Orientation::Collinear => {
+            vec![(
+                "circumradius_error_free",
+                stages::circumradius_error_free(p[0], p[1], p[2], p[3], p[4]),
+            )]
+        }
+        Pred::BetaCircleSide if oracle::angle_sign(v[2], v[0], v[1]) != Ordering::Less => vec![(
+            "beta_circle_error_free",
+            stages::beta_circle_error_free(p[0], p[1], p[2], beta),
+        )],
+        _ => vec![],
+    }
+}
+
 /// The oracle of one beta-lune disk: sign of `|r-p|² - β (r-p)·(q-p)`.
 fn beta_disk_oracle(p: [f64; 2], q: [f64; 2], r: [f64; 2], beta: f64) -> Ordering {
     let (pq, qq, rq) = (oracle::point_q(p), oracle::point_q(q), oracle::point_q(r));
@@ -640,6 +694,17 @@ pub fn check(case: &PredicateCase) -> Result<(), String> {
         }
         compare(&format!("{stage}_exact"), exact, want, scale)?;
     }
+    // Against the plain oracle: in_circle's stages decide the unperturbed sign.
+    let plain = if pred == Pred::InCirclePerturbed {
+        oracle_sign(Pred::InCircle, v, 1.0, 0.0)
+    } else {
+        want
+    };
+    for (stage, sign) in declining_stages(pred, &p, case.beta, radius, v) {
+        if let Some(s) = sign {
+            compare(stage, s, plain, scale)?;
+        }
+    }
     match pred {
         Pred::BetaLuneSide => {
             for (i, j) in [(0, 1), (1, 0)] {
@@ -653,6 +718,9 @@ pub fn check(case: &PredicateCase) -> Result<(), String> {
                     want,
                     scale,
                 )?;
+                if let Some(s) = stages::beta_lune_error_free(p[i], p[j], p[2], case.beta) {
+                    compare("beta_lune_error_free", s, want, scale)?;
+                }
             }
         }
         Pred::InCirclePerturbed => {
