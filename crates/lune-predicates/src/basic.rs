@@ -156,11 +156,13 @@ pub fn orient2d_error_free(a: Point, b: Point, c: Point) -> Option<Ordering> {
 /// strictly inside their circle. A clockwise `a, b, c` flips the sign.
 ///
 /// # Exactness
-/// Exact inside the domain of [`crate::domain`], in three stages:
+/// Exact inside the domain of [`crate::domain`], in four stages:
 /// Shewchuk's filter (bound `(10 + 96ε)ε` times the permanent); the
 /// error-free stage of [`crate::errorfree`], which resolves exact ties on
-/// grids and integer input in a few integer operations; Shewchuk's adaptive
-/// `incircle`, through `robust`.
+/// grids and integer input in a few integer operations; the integer stage
+/// (the determinant in 256-bit integers when the six differences are exact
+/// and span at most 62 bits: near-cocircular points such as samples of a
+/// circle); Shewchuk's adaptive `incircle`, through `robust`.
 ///
 /// # Degenerate cases
 /// Cocircular points give [`CircleSide::On`]; so do collinear `a, b, c` with

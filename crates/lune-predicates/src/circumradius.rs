@@ -98,8 +98,8 @@ pub fn circumradius_exact(a: Point, b: Point, c: Point, p: Point, q: Point) -> O
 ///
 /// # Exactness
 /// [`orient2d`] first (exact), then a filter with bound `(14 + 448ε)ε` times
-/// the permanent `|ab|²|bc|²|ca|² + 4 (|t1| + |t2|)² |pq|²`, else exact
-/// expansions. Exact inside the degree-6 domain of [`crate::domain`]
+/// the permanent `|ab|²|bc|²|ca|² + 4 (|t1| + |t2|)² |pq|²`, the error-free
+/// stage, else exact (heap) expansions. Exact inside the degree-6 domain of [`crate::domain`]
 /// ([`MAX_DEGREE`](crate::domain::MAX_DEGREE) is this predicate's degree).
 ///
 /// # Degenerate cases

@@ -134,7 +134,8 @@ fn dot_sign(o: Point, a: Point, b: Point) -> Ordering {
 /// `(a.x-p.x)(b.x-p.x) + (a.y-p.y)(b.y-p.y)`, degree 2.
 ///
 /// # Exactness
-/// Filter `(3 + 30ε)ε` times `|t1| + |t2|` (the two products), else exact
+/// Filter `(3 + 30ε)ε` times `|t1| + |t2|` (the two products), then the
+/// error-free stage, the integer stage (`i128`), and exact stack
 /// expansions; exact inside the degree-2 domain of [`crate::domain`].
 ///
 /// # Degenerate cases
@@ -171,7 +172,8 @@ pub fn angle_sign(p: Point, a: Point, b: Point) -> Ordering {
 /// (`m` the midpoint), degree 2.
 ///
 /// # Exactness
-/// Filter `(3 + 30ε)ε`, else exact expansions; exact inside the degree-2 domain.
+/// As [`angle_sign`]: filter `(3 + 30ε)ε`, error-free stage, integer
+/// stage, exact stack expansions; exact inside the degree-2 domain.
 ///
 /// # Degenerate cases
 /// `r == p` or `r == q`: `On` (they lie on the circle). `p == q`: the disk
@@ -208,7 +210,8 @@ pub fn diametral_side(p: Point, q: Point, r: Point) -> DiskSide {
 ///
 /// # Exactness
 /// Two [`compare_distance`](crate::compare_distance) calls (filter
-/// `(4 + 48ε)ε` each); exact inside the degree-2 domain.
+/// `(4 + 48ε)ε` each, then the error-free, integer and stack-expansion
+/// stages); exact inside the degree-2 domain.
 ///
 /// # Degenerate cases
 /// `r == p` or `r == q`: `On` (each end point lies on the other's circle).
@@ -302,8 +305,8 @@ fn beta_disk_sign(p: Point, q: Point, r: Point, beta: f64) -> Ordering {
 /// the coordinates, linear in `β`; combined by their maximum.
 ///
 /// # Exactness
-/// Filter `(5 + 70ε)ε` times `|r-p|² + β(|t1| + |t2|)`, else exact
-/// expansions, the product with `β` included (`β` is the given `f64`, taken
+/// Filter `(5 + 70ε)ε` times `|r-p|² + β(|t1| + |t2|)`, then the
+/// error-free stage, else exact stack expansions, the product with `β` included (`β` is the given `f64`, taken
 /// exactly). Exact for points inside the degree-4 domain of
 /// [`crate::domain`] and `1 ≤ β ≤` [`MAX_BETA`](crate::domain::MAX_BETA).
 ///
@@ -416,8 +419,8 @@ pub fn beta_circle_exact(p: Point, q: Point, r: Point, beta: f64) -> Ordering {
 /// permanent equals its value and `β` near 1 costs no precision.
 ///
 /// # Exactness
-/// Filter `(3 + 30ε)ε` on `D`, then `(13 + 390ε)ε` on the quartic, else
-/// exact expansions (with `β² - 1` exact). Exact for points inside the
+/// Filter `(3 + 30ε)ε` on `D`, then `(13 + 390ε)ε` on the quartic, the
+/// error-free stage, else exact (heap) expansions (with `β² - 1` exact). Exact for points inside the
 /// degree-6 domain of [`crate::domain`] (β counts as a coordinate of
 /// granularity `2^-52`) and `1 ≤ β ≤` [`MAX_BETA`](crate::domain::MAX_BETA).
 ///

@@ -110,9 +110,11 @@ fn lengths_after_filter(a: Point, b: Point, c: Point, d: Point) -> Ordering {
 /// Exact for all points inside the degree-2 domain of [`crate::domain`]. A
 /// floating-point filter (error bound `(4 + 48ε)ε` times the sum of the two
 /// squared lengths; derivation in `docs/predicates.md`) answers unless the
-/// lengths are within about 4 ulps of each other; then the polynomial is
-/// evaluated exactly with expansions (two exact differences per segment,
-/// squared and summed).
+/// lengths are within about 4 ulps of each other; then the error-free stage
+/// ([`crate::errorfree`]: exact ties on grids), the integer stage (exact
+/// differences spanning at most 62 bits, in `i128`), and last the exact
+/// polynomial in stack expansions (two exact differences per segment,
+/// squared and summed; no allocation).
 ///
 /// # Degenerate cases
 /// A segment with equal endpoints has length 0: `compare_lengths(a, a, c, d)`
@@ -218,8 +220,8 @@ fn distance_to_after_filter(c: Point, r: f64, x: Point) -> Ordering {
 /// `(x.x-c.x)² + (x.y-c.y)² - r²`, degree 2 (in `c`, `x` and `r`).
 ///
 /// # Exactness
-/// Filter `(4 + 48ε)ε` (the sum of `|x-c|²` and `r²` as permanent), exact
-/// fallback in expansions. Exact when `c`, `x` and `r` together lie in the
+/// Filter `(4 + 48ε)ε` (the sum of `|x-c|²` and `r²` as permanent), the
+/// error-free stage, then exact stack expansions. Exact when `c`, `x` and `r` together lie in the
 /// degree-2 domain: check `domain::in_domain(&[c, x, Point::new(r, 0.0)], 2)`
 /// (a computed centre can lie far outside the input's range).
 ///

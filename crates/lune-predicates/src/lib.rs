@@ -31,8 +31,12 @@
 //! *error-free stage* of [`errorfree`]: a proof, in a few integer operations
 //! on exponents, that the `f64` evaluation made no rounding error at all,
 //! which resolves the exact ties of grids and integer input without any
-//! expansion arithmetic. [`stages`] exposes the filter, the error-free and
-//! the exact stage of each predicate separately, for measurements.
+//! expansion arithmetic; `in_circle`, `compare_lengths` and the dot product
+//! then try an *integer stage* (exact `i128` / 256-bit arithmetic when the
+//! coordinate differences are exact and span at most 62 bits). The exact
+//! stages of the degree-2 predicates use stack expansions: no allocation.
+//! [`stages`] exposes every stage of each predicate separately, for
+//! measurements.
 //!
 //! See `docs/predicates.md` for each predicate's polynomial, degree, filter
 //! bound derivation and degenerate cases.

@@ -1,22 +1,36 @@
-//! The two stages of every derived predicate, for benches, fuzzers and filter studies.
+//! The stages of every predicate, for benches, fuzzers and filter studies.
 //!
-//! Each predicate of this crate (other than `orient2d` and `in_circle`, which
-//! `robust` runs adaptively) is `filter(...).unwrap_or_else(|| exact(...))`.
-//! The `*_filter` functions return the sign of the predicate's polynomial
-//! when the floating-point evaluation is certified by the error bound, and
-//! `None` otherwise; the `*_exact` functions always evaluate the polynomial in
-//! expansion arithmetic. Both are exact when they answer, inside
-//! [`crate::domain`]. Use them to measure the cost of each stage and how often
-//! the filter fails; use the predicates themselves everywhere else.
+//! Each derived predicate of this crate is, in order:
+//! 1. `*_filter`: the sign of the predicate's polynomial when its `f64`
+//!    evaluation is certified by the error bound, else `None`;
+//! 2. `*_error_free`: the sign when the `f64` evaluation is proven free of
+//!    any rounding error ([`crate::errorfree`]: exact ties on grids and
+//!    integers), else `None`;
+//! 3. `*_integer` (where listed): the exact polynomial in `i128` / 256-bit
+//!    integers when the coordinate differences are exact and span at most
+//!    62 bits, else `None`;
+//! 4. `*_exact`: always answers, in expansion arithmetic (on the stack, no
+//!    allocation, for the degree-2 polynomials; `Vec` expansions for
+//!    degrees 4 and 6).
 //!
-//! | stage pair | polynomial (sign taken) | degree | filter bound |
-//! |---|---|---|---|
-//! | `lengths_*(a, b, c, d)` | `\|a-b\|² - \|c-d\|²` | 2 | `(4 + 48ε)ε` |
-//! | `distance_to_*(c, r, x)` | `\|x-c\|² - r²` | 2 | `(4 + 48ε)ε` |
-//! | `dot_*(o, a, b)` | `(a-o)·(b-o)` | 2 | `(3 + 30ε)ε` |
-//! | `beta_lune_*(p, q, r, β)` | `\|r-p\|² - β (r-p)·(q-p)` | 2 (+β) | `(5 + 70ε)ε` |
-//! | `beta_circle_*(p, q, r, β)` | `β²D² - (β-1)(β+1)\|p-r\|²\|q-r\|²` | 4 (+β²) | `(13 + 390ε)ε` |
-//! | `circumradius_*(a, b, c, p, q)` | `\|ab\|²\|bc\|²\|ca\|² - 4O²\|pq\|²` | 6 | `(14 + 448ε)ε` |
+//! `orient2d` and `in_circle` run the same kind of pipeline with `robust`
+//! (Shewchuk's adaptive predicates) as the last stage: `orient2d_error_free`,
+//! `in_circle_filter`, `in_circle_error_free`, `in_circle_integer`.
+//! Every stage is exact when it answers (stages 1 and 4 inside
+//! [`crate::domain`]; stages 2 and 3 for all finite input, they check their
+//! own range). Use them to measure the cost of each stage and how often it
+//! answers; use the predicates themselves everywhere else.
+//!
+//! | stages | polynomial (sign taken) | degree | filter bound | integer stage |
+//! |---|---|---|---|---|
+//! | `orient2d_error_free(a, b, c)` | orientation determinant | 2 | `(3 + 16ε)ε` | — |
+//! | `in_circle_*(a, b, c, d)` | in-circle determinant | 4 | `(10 + 96ε)ε` | 256-bit |
+//! | `lengths_*(a, b, c, d)` | `\|a-b\|² - \|c-d\|²` | 2 | `(4 + 48ε)ε` | `i128` |
+//! | `distance_to_*(c, r, x)` | `\|x-c\|² - r²` | 2 | `(4 + 48ε)ε` | — |
+//! | `dot_*(o, a, b)` | `(a-o)·(b-o)` | 2 | `(3 + 30ε)ε` | `i128` |
+//! | `beta_lune_*(p, q, r, β)` | `\|r-p\|² - β (r-p)·(q-p)` | 2 (+β) | `(5 + 70ε)ε` | — |
+//! | `beta_circle_*(p, q, r, β)` | `β²D² - (β-1)(β+1)\|p-r\|²\|q-r\|²` | 4 (+β²) | `(13 + 390ε)ε` | — |
+//! | `circumradius_*(a, b, c, p, q)` | `\|ab\|²\|bc\|²\|ca\|² - 4O²\|pq\|²` | 6 | `(14 + 448ε)ε` | — |
 
 pub use crate::basic::{
     in_circle_error_free, in_circle_filter, in_circle_integer_stage as in_circle_integer,
