@@ -556,14 +556,47 @@ mod tests {
 
     #[test]
     fn length_order_tiny_and_subnormal_lengths() {
+        // Inside the degree-2 domain (coordinates multiples of 2^-537), so
+        // the squares are exact even where they are subnormal (k² · 2^-1074).
+        let g = 2f64.powi(-537);
         let mut pts = vec![p(0.0, 0.0)];
         for i in 0..100 {
-            pts.push(p(f64::from_bits(1 + i % 5), 0.0));
-            pts.push(p(1e-160 * i as f64, 1e-160));
-            pts.push(p(0.0, 2f64.powi(-520 - i as i32)));
+            pts.push(p(g * (1 + i % 5) as f64, 0.0));
+            pts.push(p(g * (i % 7) as f64, g * 3.0));
+            pts.push(p(0.0, 2f64.powi(-430 - i as i32)));
         }
+        assert!(lune_predicates::domain::in_domain(&pts, 2));
         let edges = star(&pts);
         assert_eq!(order(&pts, &edges), plain(&pts, &edges));
+    }
+
+    proptest::proptest! {
+        /// Grid points (exact ties), some moved by one ulp or by 2^-40 (near
+        /// ties); every pair is an edge. Case count: `PROPTEST_CASES`.
+        #[test]
+        fn length_order_matches_the_plain_exact_sort(
+            raw in proptest::collection::vec((0u8..8, 0u8..8, 0u8..3, 0u8..3), 2..40)
+        ) {
+            let nudge = |v: u8, how: u8| {
+                let x = f64::from(v);
+                match how {
+                    1 if x != 0.0 => f64::from_bits(x.to_bits() + 1),
+                    2 => x + 2f64.powi(-40),
+                    _ => x,
+                }
+            };
+            let pts: Vec<Point> = raw
+                .iter()
+                .map(|&(x, y, hx, hy)| p(nudge(x, hx), nudge(y, hy)))
+                .collect();
+            let mut edges = Vec::new();
+            for i in 0..pts.len() as u32 {
+                for j in i + 1..pts.len() as u32 {
+                    edges.push((i, j));
+                }
+            }
+            proptest::prop_assert_eq!(order(&pts, &edges), plain(&pts, &edges));
+        }
     }
 
     #[test]

@@ -121,6 +121,20 @@ fn check_all(points: &[Point]) -> Result<(), String> {
             Err(e) => return Err(format!("crust failed: {e}")),
         }
     }
+    // The fused path (one scan, Kruskal on the RNG, NNG from the tree)
+    // against the same oracles.
+    let prox = g::proximity_graphs(&t);
+    same("proximity.gabriel", &prox.gabriel, o::gabriel(&a))?;
+    same("proximity.rng", &prox.rng, o::rng(&a))?;
+    same("proximity.nng", &prox.nng, o::nng(&a))?;
+    if !o::is_spanning_tree(&a, prox.emst.edges())
+        || o::squared_lengths(&a, prox.emst.edges()) != o::mst_squared_lengths(&a)
+    {
+        return Err(format!(
+            "proximity.emst is not a minimum spanning tree: {:?} of {a:?}",
+            prox.emst.edges()
+        ));
+    }
     let cert = g::hierarchy(&t).map_err(|e| e.to_string())?;
     if !cert.is_valid() {
         return Err(format!("hierarchy broken: {cert:?} of {a:?}"));
