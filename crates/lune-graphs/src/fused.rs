@@ -563,7 +563,7 @@ mod tests {
         for i in 0..100 {
             pts.push(p(g * (1 + i % 5) as f64, 0.0));
             pts.push(p(g * (i % 7) as f64, g * 3.0));
-            pts.push(p(0.0, 2f64.powi(-430 - i as i32)));
+            pts.push(p(0.0, 2f64.powi(-430 - i)));
         }
         assert!(lune_predicates::domain::in_domain(&pts, 2));
         let edges = star(&pts);
