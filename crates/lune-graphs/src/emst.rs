@@ -20,17 +20,20 @@ use lune_predicates::compare_lengths;
 /// RNG (an MST edge `pq` with a point `r` in its open lune could be swapped
 /// for `pr` or `qr`, strictly shorter), and the RNG lies in that candidate
 /// set, so an MST of the candidates is an MST of the complete graph. The
-/// candidates are sorted by a rounded squared length `k = fl(dx² + dy²)`,
-/// whose error is below `6ε·k + 2^-1070` (ε = 2^-53: 4 roundings, and
-/// underflow of subnormal squares); every run of consecutive keys closer
-/// than the sum of their error bounds is re-sorted with the exact
-/// [`compare_lengths`]. Two edges whose true order differs from their key
-/// order have overlapping error intervals, and every key between them is
-/// within the same chain of overlaps, so they land in one run: the final
-/// order is the exact order (ties in any order).
+/// candidates are ordered by a rounded squared length `k = fl(dx² + dy²)`
+/// (error below `6u·k + 2^-1070`, u = 2^-53: four roundings, and subnormal
+/// squares): a radix sort on the top 32 bits of the key's bit pattern, then
+/// runs that are not certainly separated (the run's largest key is not
+/// certified shorter than the next prefix) are sorted exactly, keys first
+/// and [`compare_lengths`] where they cannot decide. The result is a
+/// non-decreasing exact order (`docs/graphs.md`, "EMST", has the argument);
+/// exactly equal lengths are taken in `(a, b)` order. Union–find with path
+/// halving and union by rank; stop at `n - 1` tree edges.
 ///
 /// # Complexity
-/// O(n log n) after the triangulation (the sort), union–find nearly linear.
+/// O(n) after the triangulation for uniform points (a linear scan, a radix
+/// sort with short exact runs, union–find nearly linear); the exact runs
+/// cost O(m log m) for m near-tied candidates (grids).
 ///
 /// # Exactness
 /// Exact order ([`compare_lengths`] wherever the rounded keys cannot decide).

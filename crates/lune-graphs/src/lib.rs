@@ -2,19 +2,21 @@
 //!
 //! ```text
 //!   Triangulation (lune-delaunay)
-//!        │  Scan: one pass over the quad-edge, apexes through lnext (fast path)
+//!        │  Scan: one pass over the quad-edge, apexes through lnext
+//!        │  fused: chunked scan with keys and flags, radix Kruskal, one sort
 //!        │  Mesh: ccw rings + left faces (CSR) in a coherent vertex order
 //!        ├── delaunay        every edge
 //!        ├── gabriel         local test on the ≤ 2 apexes
-//!        ├── rng             Gabriel + Urquhart candidates, complete disk search
+//!        ├── rng             Gabriel + Urquhart candidates, 60° certificate,
+//!        │                   complete disk search
 //!        ├── beta_skeleton   lune- and circle-based, beta >= 1
-//!        ├── nng             ring scan, all ties
-//!        ├── emst            Kruskal on RNG candidates, exact length order
+//!        ├── nng             edge scan, all ties
+//!        ├── emst            Kruskal on Urquhart candidates, exact length order
 //!        ├── urquhart        strictly longest edge of each triangle removed
 //!        ├── crust           second triangulation with the Voronoi vertices
 //!        ├── nn_crust        NN + half-neighbour edges
 //!        ├── conservative_crust   Gabriel minus edges whose disk holds a Voronoi vertex
-//!        ├── proximity       NNG, EMST, RNG, Gabriel, Delaunay in one pass
+//!        ├── proximity       NNG, EMST, RNG, Gabriel in one scan
 //!        └── hierarchy       NNG ⊆ EMST ⊆ RNG ⊆ Gabriel ⊆ Delaunay, checked
 //! ```
 //!

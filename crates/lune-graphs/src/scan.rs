@@ -3,9 +3,10 @@
 //!
 //! The divide and conquer allocates quads in spatially coherent order, so a
 //! scan in quad order touches points and rings that are near each other:
-//! each point is fetched from memory about once. This is what Gabriel, RNG,
-//! NNG, EMST, Urquhart and [`crate::proximity_graphs`] use; the rest use the
-//! CSR [`Mesh`](crate::mesh::Mesh).
+//! each point is fetched from memory about once. This is what Gabriel, NNG
+//! and Urquhart use; RNG, EMST and [`crate::proximity_graphs`] use the
+//! chunked variant in `fused.rs`; the rest use the CSR
+//! [`Mesh`](crate::mesh::Mesh).
 
 use crate::Graph;
 use lune_delaunay::{Point, Triangulation};
