@@ -20,13 +20,22 @@
 //! - `curve-data.csv`, `curve-data.md`, `curve-data.svg`: every with-truth
 //!   instance of `shared/curve-data`, when that directory exists.
 //!
-//! The CLI's `lune experiment` wraps the same library functions for the
-//! synthetic, noisy and curve-data parts.
+//! - `curve-synthetic.md`, `curve-curve-data.md`: the clean tables restricted
+//!   to CR (finite), the crusts and lune's own methods.
+//!
+//! When `OUTDIR/../reconstruction.md` exists (OUTDIR = `docs/reconstruction`),
+//! every block of it between `<!-- generated: NAME -->` and
+//! `<!-- end generated -->` is replaced by the file `OUTDIR/NAME`, so the
+//! tables in the document come from the same run.
+//!
+//! The CLI's `lune experiment` wraps the same library functions and writes
+//! the same files (except the two `curve-*.md` extracts), byte for byte but
+//! for the `time_s` column.
 use std::fs;
 use std::path::Path;
 
 use lune_reconstruct::experiment::{
-    csv, markdown_table, noisy_summary, run_files, run_synthetic, svg_chart, Config,
+    csv, markdown_table, noisy_summary, run_files, run_synthetic, svg_chart, Config, Row,
 };
 use lune_reconstruct::{NoiseKind, Shape};
 
@@ -48,6 +57,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     fs::write(
         out.join("synthetic.svg"),
         svg_chart(&rows, "Exact reconstructions, synthetic smooth curves"),
+    )?;
+    fs::write(
+        out.join("curve-synthetic.md"),
+        markdown_table(&extract(&rows)),
     )?;
 
     let corners = Config {
@@ -124,11 +137,59 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         fs::write(out.join("curve-data.csv"), csv(&rows))?;
         fs::write(out.join("curve-data.md"), markdown_table(&rows))?;
+        let clean: Vec<Row> = rows.iter().filter(|r| r.noise == 0.0).cloned().collect();
+        fs::write(
+            out.join("curve-curve-data.md"),
+            markdown_table(&extract(&clean)),
+        )?;
         fs::write(
             out.join("curve-data.svg"),
             svg_chart(&rows, "Exact reconstructions, curve-data (clean)"),
         )?;
     }
     fs::write(out.join("noisy-summary.md"), summary)?;
+    let doc = out.join("../reconstruction.md");
+    if let Ok(text) = fs::read_to_string(&doc) {
+        fs::write(&doc, splice(&text, out)?)?;
+    }
     Ok(())
+}
+
+/// The rows of CR (finite), the crusts and lune's own methods.
+fn extract(rows: &[Row]) -> Vec<Row> {
+    const KEEP: [&str; 6] = [
+        "cr-finite",
+        "crust",
+        "nn-crust",
+        "cons-crust",
+        "curve",
+        "curve-noisy",
+    ];
+    rows.iter()
+        .filter(|r| KEEP.contains(&r.algo.as_str()))
+        .cloned()
+        .collect()
+}
+
+/// `text` with every `<!-- generated: NAME -->` ... `<!-- end generated -->`
+/// block replaced by the file `dir/NAME`.
+fn splice(text: &str, dir: &Path) -> Result<String, Box<dyn std::error::Error>> {
+    const OPEN: &str = "<!-- generated: ";
+    const CLOSE: &str = "<!-- end generated -->";
+    let mut out = String::new();
+    let mut rest = text;
+    while let Some(k) = rest.find(OPEN) {
+        let head_end = rest[k..].find("-->").ok_or("unclosed generated marker")? + k + 3;
+        let name = rest[k + OPEN.len()..head_end - 3].trim();
+        let end = rest[head_end..]
+            .find(CLOSE)
+            .ok_or_else(|| format!("no end marker after {name}"))?
+            + head_end;
+        out.push_str(&rest[..head_end]);
+        out.push('\n');
+        out.push_str(&fs::read_to_string(dir.join(name))?);
+        rest = &rest[end..];
+    }
+    out.push_str(rest);
+    Ok(out)
 }
