@@ -54,7 +54,7 @@ use lune_predicates::compare_lengths;
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn emst(t: &Triangulation) -> Graph {
-    let mut sc = fused::scan(t, RngTest::Urquhart);
-    let tree = sc.emst_edges(t.points(), URQ, t.num_vertices(), false);
+    let sc = fused::scan(t, RngTest::Urquhart);
+    let (tree, _) = sc.kruskal(t.points(), URQ, t.num_vertices(), false);
     Graph::from_edges(fused::is_vertex(t), tree)
 }

@@ -43,8 +43,6 @@ use lune_predicates::{
 
 /// The edge is an RNG edge.
 pub(crate) const RNG: u8 = 1;
-/// The edge is an NNG edge.
-pub(crate) const NNG: u8 = 4;
 /// No apex is strictly inside the open lune: not strictly longest in an
 /// incident triangle (Urquhart), an EMST candidate.
 pub(crate) const URQ: u8 = 8;
@@ -82,50 +80,103 @@ pub(crate) fn certainly_shorter(k0: f64, k1: f64) -> bool {
     k1 - k0 > key_err(k0) + key_err(k1)
 }
 
+/// A list of `(a, b)` input-index pairs.
+pub(crate) type Edges = Vec<(u32, u32)>;
+
 /// The Gabriel edges of a triangulation with their keys and flags.
 pub(crate) struct Scanned {
     /// `(a, b)` input indices, in scan order (not `a < b`).
     pub(crate) edges: Vec<(u32, u32)>,
     /// `fl(|ab|²)` of each edge.
     pub(crate) keys: Vec<f64>,
-    /// [`RNG`], [`NNG`], [`URQ`] bits of each edge.
+    /// [`RNG`] and [`URQ`] bits of each edge.
     pub(crate) flags: Vec<u8>,
-    nearest: Option<Nearest>,
 }
 
-/// Per input index: an exact nearest neighbour (from Kruskal) and its key.
-struct Nearest {
-    /// `(nbr, key)` per vertex, side by side: one cache line per look-up.
-    near: Vec<(u32, f64)>,
+/// Kruskal's forest: union–find (path halving, union by rank) whose node
+/// also holds the vertex's first tree edge, so that the NNG test reads the
+/// cache line `find` has just read.
+struct Forest {
+    node: Vec<Node>,
 }
 
+#[derive(Clone, Copy)]
+struct Node {
+    /// The parent, or for a root `ROOT + rank`.
+    parent: u32,
+    /// The other end of the vertex's first tree edge ([`NONE`]: none yet).
+    nbr: u32,
+    /// The key of that edge.
+    key: f64,
+}
+
+/// Parent entries at or above this mark a root (indices are below `2^28`).
+const ROOT: u32 = 1 << 31;
 const NONE: u32 = u32::MAX;
 
-impl Nearest {
+impl Forest {
     fn new(n: usize) -> Self {
-        Nearest {
-            near: vec![(NONE, f64::INFINITY); n],
+        let fresh = Node {
+            parent: ROOT,
+            nbr: NONE,
+            key: f64::INFINITY,
+        };
+        Forest {
+            node: vec![fresh; n],
         }
     }
 
-    /// Record `b` (at key `k`) as the nearest neighbour of `a` unless `a`
-    /// has one (the first call for `a` must bring an exact nearest one).
     #[inline]
-    fn first(&mut self, a: u32, b: u32, k: f64) {
-        let slot = &mut self.near[a as usize];
-        if slot.0 == NONE {
-            *slot = (b, k);
+    fn find(&mut self, mut x: u32) -> u32 {
+        loop {
+            let p = self.node[x as usize].parent;
+            if p >= ROOT {
+                return x;
+            }
+            let g = self.node[p as usize].parent;
+            if g >= ROOT {
+                return p;
+            }
+            self.node[x as usize].parent = g;
+            x = g;
         }
     }
 
-    /// Is `b` (at key `k`) a nearest neighbour of `a` (exactly as close as
-    /// the recorded one)?
+    /// Join the sets of `a` and `b`; `false` if they were already one set.
     #[inline]
-    fn tied(&self, pts: &[Point], a: usize, b: u32, k: f64) -> bool {
-        let (cur, kc) = self.near[a];
-        cur == b
-            || (!certainly_shorter(kc, k)
-                && compare_distance(pts[a], pts[b as usize], pts[cur as usize]) == Ordering::Equal)
+    fn union(&mut self, a: u32, b: u32) -> bool {
+        let (mut ra, mut rb) = (self.find(a), self.find(b));
+        if ra == rb {
+            return false;
+        }
+        let (ka, kb) = (self.node[ra as usize].parent, self.node[rb as usize].parent);
+        if ka < kb {
+            core::mem::swap(&mut ra, &mut rb);
+        }
+        self.node[rb as usize].parent = ra;
+        if ka == kb {
+            self.node[ra as usize].parent += 1;
+        }
+        true
+    }
+
+    /// For the candidate `ab` (key `k`) in Kruskal's order, `joined` if it
+    /// just became a tree edge: is `b` a nearest neighbour of `a`? Records
+    /// `ab` as `a`'s first tree edge if `a` has none (see
+    /// [`Scanned::kruskal`]).
+    #[inline]
+    fn nearest(&mut self, pts: &[Point], a: u32, b: u32, k: f64, joined: bool) -> bool {
+        let node = &mut self.node[a as usize];
+        if node.nbr == NONE {
+            debug_assert!(joined, "Kruskal: a vertex's first candidate joins it");
+            node.nbr = b;
+            node.key = k;
+            return true;
+        }
+        let (cur, kc) = (node.nbr, node.key);
+        !certainly_shorter(kc, k)
+            && compare_distance(pts[a as usize], pts[b as usize], pts[cur as usize])
+                == Ordering::Equal
     }
 }
 
@@ -220,47 +271,32 @@ pub(crate) fn scan(t: &Triangulation, rng: RngTest) -> Scanned {
             flags.push(f);
         }
     }
-    Scanned {
-        edges,
-        keys,
-        flags,
-        nearest: None,
-    }
+    Scanned { edges, keys, flags }
 }
 
 impl Scanned {
-    /// Set [`NNG`] on every edge tied with the nearest neighbour of one of
-    /// its ends (all ties kept). Requires [`Scanned::emst_edges`] with
-    /// `nearest` first.
-    pub(crate) fn flag_nng(&mut self, pts: &[Point]) {
-        let nr = self
-            .nearest
-            .as_ref()
-            .expect("flag_nng needs the nearest neighbours from emst_edges");
-        for ((&(a, b), &k), f) in self.edges.iter().zip(&self.keys).zip(&mut self.flags) {
-            // Every NNG edge is an RNG edge, hence an Urquhart one.
-            if *f & URQ != 0 && (nr.tied(pts, a as usize, b, k) || nr.tied(pts, b as usize, a, k)) {
-                *f |= NNG;
-            }
-        }
-    }
-
     /// Kruskal over the edges flagged `candidates` ([`RNG`] or [`URQ`]: both
-    /// hold every MST) in exact length order: the tree edges.
+    /// hold every MST) in exact length order: the tree edges and, with
+    /// `nng`, the NNG edges (all ties), for a triangulation with
+    /// `num_vertices` distinct points.
     ///
-    /// With `nearest`, also record for every vertex the FIRST tree edge at
-    /// it in that order: its shortest tree edge, which reaches a nearest
-    /// neighbour (every MST holds, at each vertex `p`, an edge as short as
-    /// `p`'s nearest-neighbour distance: otherwise adding `pn` and removing
-    /// the tree edge at `p` on the cycle would give a shorter tree), for
-    /// [`Scanned::flag_nng`].
-    pub(crate) fn emst_edges(
-        &mut self,
+    /// The NNG comes from the same loop. Every MST has, at each vertex `p`,
+    /// an edge as short as `p`'s nearest-neighbour distance (otherwise adding
+    /// `pn` and removing the tree edge at `p` on the cycle would give a
+    /// shorter tree), and Kruskal meets the edges in non-decreasing exact
+    /// length, so the FIRST tree edge at `p` reaches a nearest neighbour of
+    /// `p`; every other candidate at `p` comes after it (a non-tree edge at
+    /// `p` finds `p` already joined). So each candidate is, at each end, the
+    /// first tree edge there or compared with it, and the vertex's forest
+    /// node, already read by `find`, holds what the comparison needs. Every
+    /// NNG edge is an RNG edge, hence a candidate.
+    pub(crate) fn kruskal(
+        &self,
         pts: &[Point],
         candidates: u8,
         num_vertices: usize,
-        nearest: bool,
-    ) -> Vec<(u32, u32)> {
+        nng: bool,
+    ) -> (Edges, Edges) {
         let rec: Vec<u128> = self
             .edges
             .iter()
@@ -269,25 +305,38 @@ impl Scanned {
             .filter(|(_, &f)| f & candidates != 0)
             .map(|((&(a, b), &k), _)| record(k, a, b))
             .collect();
-        let mut uf = UnionFind::new(pts.len());
+        let order = length_order(pts, rec);
         let mut left = num_vertices.saturating_sub(1);
         let mut tree = Vec::with_capacity(left);
-        let mut near = nearest.then(|| Nearest::new(pts.len()));
-        for (a, b, k) in length_order(pts, rec) {
-            if left == 0 {
-                break;
-            }
-            if uf.union(a, b) {
-                tree.push((a, b));
-                left -= 1;
-                if let Some(nr) = near.as_mut() {
-                    nr.first(a, b, k);
-                    nr.first(b, a, k);
+        let mut near = Vec::new();
+        if !nng {
+            // The tree alone: the plain union–find (4 bytes per vertex).
+            let mut uf = UnionFind::new(pts.len());
+            for (a, b, _) in order {
+                if left == 0 {
+                    break;
+                }
+                if uf.union(a, b) {
+                    tree.push((a, b));
+                    left -= 1;
                 }
             }
+            return (tree, near);
         }
-        self.nearest = near;
-        tree
+        let mut forest = Forest::new(pts.len());
+        for (a, b, k) in order {
+            let joined = left > 0 && forest.union(a, b);
+            if joined {
+                tree.push((a, b));
+                left -= 1;
+            }
+            let tied_a = forest.nearest(pts, a, b, k, joined);
+            let tied_b = forest.nearest(pts, b, a, k, joined);
+            if tied_a || tied_b {
+                near.push((a, b));
+            }
+        }
+        (tree, near)
     }
 
     /// The one graph `select` names (see [`Scanned::graphs`]).

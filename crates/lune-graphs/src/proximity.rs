@@ -1,6 +1,6 @@
 //! The four proximity graphs of the hierarchy, in one pass over one mesh.
 
-use crate::fused::{self, RngTest, NNG, RNG};
+use crate::fused::{self, RngTest, RNG};
 use crate::Graph;
 use lune_delaunay::Triangulation;
 
@@ -58,13 +58,14 @@ pub struct ProximityGraphs {
 /// ```
 pub fn proximity_graphs(t: &Triangulation) -> ProximityGraphs {
     let pts = t.points();
-    let mut sc = fused::scan(t, RngTest::Complete);
-    let tree = sc.emst_edges(pts, RNG, t.num_vertices(), true);
-    sc.flag_nng(pts);
-    let mut g = sc.graphs(t, &[None, Some(RNG), Some(NNG)]).into_iter();
-    let mut next = || g.next().expect("three graphs asked, three built");
-    let (gabriel, rng, nng) = (next(), next(), next());
-    let emst = Graph::from_edges(fused::is_vertex(t), tree);
+    let sc = fused::scan(t, RngTest::Complete);
+    let (tree, near) = sc.kruskal(pts, RNG, t.num_vertices(), true);
+    let mut g = sc.graphs(t, &[None, Some(RNG)]).into_iter();
+    let mut next = || g.next().expect("two graphs asked, two built");
+    let (gabriel, rng) = (next(), next());
+    let is_vertex = fused::is_vertex(t);
+    let emst = Graph::from_edges(is_vertex.clone(), tree);
+    let nng = Graph::from_edges(is_vertex, near);
     ProximityGraphs {
         nng,
         emst,
