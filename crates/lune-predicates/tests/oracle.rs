@@ -100,13 +100,17 @@ struct Frame {
 
 impl Frame {
     /// The lattice point `(x, y)` of this frame, moved by `(kx, ky)` ulps
-    /// (an exact zero coordinate moves by `k · 2^(exp - 52)`, not into the subnormals).
+    /// (an exact zero coordinate moves by `k · 2^(exp - 52)`, not into the
+    /// subnormals; so does a coordinate that the offset cancelled down to
+    /// below `2^(exp - 40)`, whose own ulps would fall below the domain:
+    /// found by the long mode, `cc d3a2fc5f…` in the regressions file).
     fn at(&self, (x, y): (i64, i64), (kx, ky): (i32, i32)) -> P {
         let s = pow2(self.exp);
         let mv = |f: f64, c: i64, k: i32| {
             let v = f + c as f64 * s;
-            if v == 0.0 {
-                k as f64 * pow2(self.exp - 52)
+            if v.abs() < pow2(self.exp - 40) {
+                // Both terms are multiples of 2^(exp - 95), so is the rounded sum.
+                v + k as f64 * pow2(self.exp - 52)
             } else {
                 ulps(v, k)
             }
