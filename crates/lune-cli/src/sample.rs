@@ -8,6 +8,9 @@
 //! - `--eps E`: an eps-sample (every curve point within `E * f(p)` of a sample, `f` the local
 //!   feature size estimated from the medial axis of a dense sampling); smooth shapes only.
 //! - `--n N`: `N` points evenly spaced in arc length (any shape, corners included).
+//! - `--spacing H`: a piecewise sample (`Prepared::piecewise`): every corner of a polygon or
+//!   polyline is a sample, each straight piece gets `ceil(length / H)` equal steps (any shape;
+//!   smooth components are spaced evenly at most `H` apart).
 //! - `--noise F`: the noise model: each sample `p` is replaced by `--per-sample K` points within
 //!   `F * f(p)` of `p`, along the normal (`--noise-kind normal`) or in the disk (`disk`). The
 //!   thesis's model is `F = eps / 2`. With `K = 1` the truth edges are those of the clean sample;
@@ -34,7 +37,7 @@ use crate::pipeline::{warn, with_stdout};
 pub const AFTER_HELP: &str = "\
 SHAPES
   circle ellipse limacon rose superellipse blob spiral arc two-circles annulus   (smooth)
-  square star figure-eight   (corners or a crossing: --n only)
+  square star zigzag figure-eight   (corners or a crossing: --n or --spacing)
 
 OUTPUT
   --format points (default): x y lines on stdout; --truth FILE gets the true edges (i j lines)
@@ -45,7 +48,8 @@ EXAMPLES
   lune graph cr --format edges circle.txt > cr.txt
   lune eval --truth truth.txt --points circle.txt cr.txt
   lune sample blob --eps 0.3 --noise 0.15 --per-sample 3 --noise-kind disk --format ply > noisy.ply
-  lune sample star --n 200 --seed 7";
+  lune sample star --n 200 --seed 7
+  lune sample square --spacing 0.1 --jitter 0.3 --truth truth.txt > square.txt";
 
 /// Maximum number of points `--n` accepts (and `--per-sample` times it).
 pub const MAX_POINTS: usize = 10_000_000;
@@ -76,6 +80,10 @@ pub struct SampleArgs {
     /// Number of points, evenly spaced in arc length (any shape).
     #[arg(long, conflicts_with = "eps")]
     pub n: Option<usize>,
+    /// A piecewise sample: every corner sampled, each straight piece cut into equal steps of at
+    /// most this length (any shape).
+    #[arg(long, conflicts_with_all = ["eps", "n"])]
+    pub spacing: Option<f64>,
     /// An eps-sample: every curve point within eps times the local feature size of a sample
     /// (smooth shapes; default 0.2 when neither --n nor --eps is given).
     #[arg(long)]
@@ -136,14 +144,18 @@ pub fn draw(args: &SampleArgs) -> Result<Sample, CliError> {
         return Err(usage(format!("--outliers: at most {MAX_POINTS}")));
     }
     let prepared = shape.prepare();
-    let clean = match (args.n, args.eps) {
-        (Some(n), _) => prepared.uniform(n, args.jitter, args.seed),
-        (None, e) => prepared.adaptive(e.unwrap_or(0.2), args.jitter, args.seed),
+    let clean = match (args.n, args.eps, args.spacing) {
+        (_, _, Some(h)) => prepared.piecewise(h, args.jitter, args.seed),
+        (Some(n), _, _) => prepared.uniform(n, args.jitter, args.seed),
+        (None, e, None) => prepared.adaptive(e.unwrap_or(0.2), args.jitter, args.seed),
     }
     .map_err(|e| match e {
-        SampleError::NotSmooth(_) => usage(format!("{e} (--n N)")),
+        SampleError::NotSmooth(_) => usage(format!("{e} (--n N or --spacing H)")),
         e => usage(e),
     })?;
+    if clean.points.len() > MAX_POINTS {
+        return Err(usage(format!("more than {MAX_POINTS} points")));
+    }
     if args.noise.is_none() && args.outliers == 0 {
         return Ok(clean);
     }
@@ -206,6 +218,48 @@ pub fn run(args: &SampleArgs) -> Result<(), CliError> {
             }
             let text = lune_reconstruct::ply::write(&s.points, &s.edges);
             with_stdout(|w| w.write_all(text.as_bytes()))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn args(shape: &str, spacing: f64) -> SampleArgs {
+        SampleArgs {
+            shape: shape.into(),
+            n: None,
+            eps: None,
+            spacing: Some(spacing),
+            seed: 3,
+            jitter: 0.3,
+            noise: None,
+            per_sample: 1,
+            noise_kind: NoiseKindArg::Normal,
+            outliers: 0,
+            format: SampleFormat::Points,
+            truth: None,
+        }
+    }
+
+    #[test]
+    fn spacing_samples_every_corner_of_the_square() {
+        let s = draw(&args("square", 0.5)).unwrap();
+        for (x, y) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+            assert!(s.points.contains(&lune_predicates::Point::new(x, y)));
+        }
+        assert_eq!(s.points.len(), 16);
+        assert_eq!(s.edges.len(), 16);
+    }
+
+    #[test]
+    fn bad_or_huge_spacing_is_a_usage_error() {
+        for h in [0.0, -1.0, f64::NAN, 1e-9] {
+            assert!(
+                matches!(draw(&args("square", h)), Err(CliError::Usage(_))),
+                "{h}"
+            );
         }
     }
 }
