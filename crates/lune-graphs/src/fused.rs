@@ -1,7 +1,7 @@
 //! The fast path of RNG, EMST and [`crate::proximity_graphs`]: one
 //! sequential pass over the quad-edge's undirected edges, per-edge flags,
-//! Kruskal, and ONE counting sort of the Gabriel edges from which Gabriel,
-//! RNG and NNG are read off.
+//! Kruskal (with the NNG in the same loop), and ONE counting sort of the
+//! Gabriel edges from which Gabriel and RNG are read off.
 //!
 //! ```text
 //!   scan          per Delaunay edge ab (storage order, spatially coherent),
@@ -9,16 +9,15 @@
 //!                 points, then test: Gabriel on c, d; key = fl(|ab|²);
 //!                 Urquhart apex test; 60° certificate; complete search
 //!   kruskal       radix order of the candidates' keys (the edge rides
-//!                 along), exact fix-up of near ties, union–find; the first
-//!                 tree edge at each vertex is a nearest neighbour
-//!   nng flags     per Urquhart edge: exactly as long as the nearest
-//!                 neighbour of one of its ends?
-//!   emit          counting sort by the smaller input index, once; Gabriel,
-//!                 RNG and NNG are filtered copies of that sorted list
+//!                 along), exact fix-up of near ties, union–find; with the
+//!                 NNG: the first tree edge at each vertex is a nearest
+//!                 neighbour, every later candidate there is compared with it
+//!   emit          counting sort by the smaller input index, once; Gabriel
+//!                 and RNG are filtered copies of that sorted list
 //! ```
 //!
-//! Every NNG edge lies in the RNG and the RNG in the Gabriel graph, so the
-//! Gabriel edges carry all three graphs: one sort serves them.
+//! The RNG lies in the Gabriel graph, so the Gabriel edges (with a flag
+//! byte) carry both: one sort serves them.
 //!
 //! # The float key and what it may decide
 //! `key = fl(fl(dx²) + fl(dy²))` with `dx = fl(b.x - a.x)`, `dy = fl(b.y - a.y)`.
@@ -312,7 +311,7 @@ impl Scanned {
         if !nng {
             // The tree alone: the plain union–find (4 bytes per vertex).
             let mut uf = UnionFind::new(pts.len());
-            for (a, b, _) in order {
+            for (a, b, _) in order.into_iter().map(unpack) {
                 if left == 0 {
                     break;
                 }
@@ -324,7 +323,7 @@ impl Scanned {
             return (tree, near);
         }
         let mut forest = Forest::new(pts.len());
-        for (a, b, k) in order {
+        for (a, b, k) in order.into_iter().map(unpack) {
             let joined = left > 0 && forest.union(a, b);
             if joined {
                 tree.push((a, b));
@@ -439,8 +438,8 @@ pub(crate) fn record(k: f64, a: u32, b: u32) -> u128 {
     u128::from(k.to_bits()) << 64 | u128::from(a) << 32 | u128::from(b)
 }
 
-/// The edges of `rec` (see [`record`]) with their keys, sorted by EXACT
-/// length, ties by `(a, b)`.
+/// The records `rec` (see [`record`]) sorted by the EXACT length of their
+/// edges, ties by `(a, b)`.
 ///
 /// 1. LSD radix sort (11-bit digits, constant digits skipped) by the top 32
 ///    bits of the key's bit pattern (its `prefix`): keys are `≥ +0.0` (sums
@@ -453,7 +452,7 @@ pub(crate) fn record(k: f64, a: u32, b: u32) -> u128 {
 ///    is exactly shorter than every edge after it.
 /// 3. Sort each run of two or more by (exact length, edge): the keys decide
 ///    when certain, [`compare_lengths`] otherwise.
-pub(crate) fn length_order(pts: &[Point], mut rec: Vec<u128>) -> Vec<(u32, u32, f64)> {
+pub(crate) fn length_order(pts: &[Point], mut rec: Vec<u128>) -> Vec<u128> {
     radix_sort_high(&mut rec);
     let prefix = |x: u128| (x >> 96) as u32;
     let edge = |x: u128| ((x >> 32) as u32, x as u32);
@@ -490,12 +489,13 @@ pub(crate) fn length_order(pts: &[Point], mut rec: Vec<u128>) -> Vec<(u32, u32, 
             run_max = run_max.max(k(rec[i]));
         }
     }
-    rec.into_iter()
-        .map(|x| {
-            let (a, b) = edge(x);
-            (a, b, k(x))
-        })
-        .collect()
+    rec
+}
+
+/// The edge `(a, b)` and key of a [`record`].
+#[inline]
+pub(crate) fn unpack(x: u128) -> (u32, u32, f64) {
+    ((x >> 32) as u32, x as u32, f64::from_bits((x >> 64) as u64))
 }
 
 /// Stable LSD radix sort of `v` by its top 32 bits (three digits of 11, 11
@@ -555,7 +555,10 @@ mod tests {
             .collect();
         length_order(pts, rec)
             .into_iter()
-            .map(|(a, b, _)| (a, b))
+            .map(|x| {
+                let (a, b, _) = unpack(x);
+                (a, b)
+            })
             .collect()
     }
 

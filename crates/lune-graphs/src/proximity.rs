@@ -22,20 +22,21 @@ pub struct ProximityGraphs {
 
 /// The chain NNG ⊆ EMST ⊆ RNG ⊆ Gabriel, computed together.
 ///
-/// Identical results to the four separate functions (the EMST: the same
-/// tree whenever the MST is unique, else another MST), less work:
+/// Identical results to the four separate functions (the EMST too: both
+/// run Kruskal in the same total order, exact length then the edge, which
+/// has one minimum spanning tree, inside the RNG), less work:
 /// 1. one sequential pass over the quad-edge's edges: the Gabriel test on
 ///    the two apexes; for each Gabriel edge its rounded squared length
-///    (the key), an offer to the nearest-neighbour minima of both ends, the
-///    Urquhart apex test, the 60° certificate, and the complete lune search
-///    only where neither decides;
-/// 2. the NNG flags: an edge tied (exactly) with the nearest neighbour of
-///    one of its ends;
-/// 3. Kruskal on the RNG edges (every MST lies in the RNG), in exact length
+///    (the key), the Urquhart apex test, the 60° certificate, and the
+///    complete lune search only where neither decides;
+/// 2. Kruskal on the RNG edges (every MST lies in the RNG), in exact length
 ///    order from a radix sort of the keys with an exact fix-up of near ties;
-/// 4. one counting sort of the Gabriel edges by their smaller end: each of
-///    the four graphs is a filtered copy of that one sorted list (they are
-///    nested).
+///    in the same loop the NNG: the first tree edge at a vertex reaches a
+///    nearest neighbour, every later candidate there is compared with it
+///    (all ties kept; `docs/graphs.md`, "NNG");
+/// 3. one counting sort of the Gabriel edges by their smaller end: Gabriel
+///    and RNG are filtered copies of that one sorted list; the EMST and the
+///    NNG get their own counting sorts.
 ///
 /// # Complexity
 /// O(n) after the triangulation for uniform points (a constant expected

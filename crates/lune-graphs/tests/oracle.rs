@@ -127,6 +127,7 @@ fn check_all(points: &[Point]) -> Result<(), String> {
     same("proximity.gabriel", &prox.gabriel, o::gabriel(&a))?;
     same("proximity.rng", &prox.rng, o::rng(&a))?;
     same("proximity.nng", &prox.nng, o::nng(&a))?;
+    same("proximity.emst", &prox.emst, emst.edges().to_vec())?;
     if !o::is_spanning_tree(&a, prox.emst.edges())
         || o::squared_lengths(&a, prox.emst.edges()) != o::mst_squared_lengths(&a)
     {

@@ -209,7 +209,7 @@ fn proximity_graphs_equal_the_separate_functions() {
     assert_eq!(p.gabriel, g::gabriel(&t));
     assert_eq!(p.rng, g::rng(&t));
     assert_eq!(p.nng, g::nng(&t));
-    assert_eq!(p.emst.len(), g::emst(&t).len());
+    assert_eq!(p.emst, g::emst(&t));
 }
 
 #[test]
