@@ -11,7 +11,7 @@ use lune_delaunay::Triangulation;
 /// set); any Delaunay triangulation satisfies the contract.
 ///
 /// # Complexity
-/// O(n) after the triangulation.
+/// O(n) after the triangulation (a counting sort of the quad-edge's edges).
 ///
 /// # Exactness
 /// The triangulation's (exact `orient2d`, `in_circle_perturbed`).
@@ -29,15 +29,14 @@ use lune_delaunay::Triangulation;
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn delaunay(t: &Triangulation) -> Graph {
-    let n = t.points().len();
-    let mut is_vertex = vec![false; n];
-    for v in t.vertices() {
-        is_vertex[v.index()] = true;
-    }
-    let edges = t
-        .edges()
-        .into_iter()
-        .map(|(a, b)| (a.index() as u32, b.index() as u32))
+    // One pass over the quads, one counting sort by the smaller end.
+    let quads: Vec<(u32, u32)> = t
+        .edge_refs()
+        .map(|e| (t.org(e).index() as u32, t.dest(e).index() as u32))
         .collect();
-    Graph::from_edges(is_vertex, edges)
+    let mut edges = Vec::with_capacity(quads.len());
+    crate::fused::sort_by_smaller_end(t.points().len(), quads.iter().map(|&e| (e, 0)), |e, _| {
+        edges.push(e)
+    });
+    Graph::from_sorted(crate::fused::is_vertex(t), edges)
 }
