@@ -459,3 +459,27 @@ fn lengths_and_dot_integer_stages_answer_near_ties_exactly() {
     );
     assert_eq!(stages::dot_integer(o, one, far), Some(Ordering::Greater));
 }
+
+#[test]
+fn lengths_error_free_never_answers_a_tie_whose_squares_round() {
+    // a² + b² = c² + d² exactly (Brahmagupta–Fibonacci), all below 2^27:
+    // the squares need up to 54 bits, and the f64 evaluation of the
+    // difference gives -2 instead of 0. The spans ([0, 56) for the last
+    // node) exceed 53 bits, so the error-free stage must not answer; the
+    // integer stage decides the tie exactly. (Loosening `Span::fits` to 56
+    // bits makes this test fail.)
+    let o = Point::new(0.0, 0.0);
+    let (q, r) = (
+        Point::new(13_357_647.0, 110_097_981.0),
+        Point::new(92_874_843.0, -60_615_639.0),
+    );
+    let (qx, qy, rx, ry) = (q.x, q.y, r.x, r.y);
+    assert_eq!((qx * qx + qy * qy) - (rx * rx + ry * ry), -2.0);
+    let s = stages::lengths_error_free(o, q, o, r);
+    assert!(s.is_none() || s == Some(Ordering::Equal), "{s:?}");
+    assert_eq!(stages::lengths_integer(o, q, o, r), Some(Ordering::Equal));
+    assert_eq!(
+        lune_predicates::compare_lengths(o, q, o, r),
+        Ordering::Equal
+    );
+}
