@@ -167,7 +167,8 @@ fn grid_ties(seed: u64) -> GridTies {
         let (px, py, dx, dy) = (int(), int(), int() - 512.0, int() - 512.0);
         let (p, q) = (Point::new(px, py), Point::new(px + dx, py + dy));
         // Collinear: p, q, p + 2(q - p).
-        t.collinear.push([p, q, Point::new(px + 2.0 * dx, py + 2.0 * dy)]);
+        t.collinear
+            .push([p, q, Point::new(px + 2.0 * dx, py + 2.0 * dy)]);
         // Rectangle corners p, (qx, py), q, (px, qy): cocircular.
         let (c1, c2) = (Point::new(q.x, p.y), Point::new(p.x, q.y));
         t.rectangle.push([p, c1, q, c2]);
@@ -416,9 +417,13 @@ fn stage_benches(c: &mut Criterion) {
     let base = uniform(2 * BATCH, SEED);
     type T3 = [Point; 3];
     type T4 = [Point; 4];
-    bench_stage(c, "orient2d_error_free", "grid", &grid.collinear, |[a, b, d]: T3| {
-        stages::orient2d_error_free(a, b, d)
-    });
+    bench_stage(
+        c,
+        "orient2d_error_free",
+        "grid",
+        &grid.collinear,
+        |[a, b, d]: T3| stages::orient2d_error_free(a, b, d),
+    );
     for (family, v) in [
         ("grid", grid.rectangle.clone()),
         ("near", near_cocircular(BATCH)),
@@ -444,9 +449,13 @@ fn stage_benches(c: &mut Criterion) {
             stages::lengths_integer(p, q, p, r)
         });
     }
-    bench_stage(c, "dot_error_free", "grid", &grid.thales, |[p, q, r]: T3| {
-        stages::dot_error_free(r, p, q)
-    });
+    bench_stage(
+        c,
+        "dot_error_free",
+        "grid",
+        &grid.thales,
+        |[p, q, r]: T3| stages::dot_error_free(r, p, q),
+    );
 }
 
 fn config() -> Criterion {
