@@ -22,12 +22,18 @@
 //!    no reference edge and is kept.
 //! 4. **End matching**: the conservative crust can miss a true edge at a
 //!    sparse spot, leaving two ends. Each vertex `p` of degree ≤ 1 proposes
-//!    its nearest Delaunay neighbour `r` of degree ≤ 1 that lies strictly
-//!    beyond the perpendicular at `p` to its edge `pq` (the NN-crust
-//!    half-neighbour test, exact [`angle_sign`]) and, seen from `r`, the
-//!    same holds; the pair is joined when the proposal is mutual and `pr`
-//!    passes the long-edge test against `pq` and `r`'s edge. At least one
-//!    of the two must have degree 1 (two isolated points are never joined).
+//!    its nearest Delaunay neighbour `r` of degree ≤ 1 such that `r` lies
+//!    strictly beyond the perpendicular at `p` to its edge `pq` (the
+//!    NN-crust half-neighbour test, exact [`angle_sign`]) or, seen from `r`,
+//!    `p` lies beyond the perpendicular at `r` to its edge; the pair is
+//!    joined when the proposal is mutual and `pr` is not longer than
+//!    [`MATCH_RATIO`] times the longest other edge at `p` or `r` when the
+//!    test passes at both ends, [`CORNER_RATIO`] times when it passes at
+//!    one end only (a *corner pair*: at a corner of at most 90° the
+//!    conservative crust drops the longer leg, the corner sees the other
+//!    end at 90° or less, the other end sees the corner straight ahead, and
+//!    the missing leg is longer than the kept edges). At least one of the
+//!    two must have degree 1 (two isolated points are never joined).
 //!
 //! # Invariants
 //! The output is a subgraph of the Delaunay graph, on representative
@@ -49,7 +55,8 @@
 //! # What it still gets wrong
 //! A gap between two curve ends shorter than [`RATIO`] times the local
 //! spacing is closed; a true edge more than [`RATIO`] times longer than
-//! both neighbours (very non-uniform sampling) is cut; sharp corners and
+//! both neighbours (very non-uniform sampling) is cut; sharp tips (the
+//! star's 36°: the conservative crust keeps the chord across the tip) and
 //! crossings (figure eight) remain failures of the base graph.
 //!
 //! # References
@@ -76,6 +83,10 @@ pub const RATIO: f64 = 4.0;
 
 /// The ratio of the end-matching test of step 4 (a power of two).
 pub const MATCH_RATIO: f64 = 1.0;
+
+/// The ratio of step 4 for a *corner pair* (the half-neighbour test passes
+/// at one end only; a power of two).
+pub const CORNER_RATIO: f64 = 2.0;
 
 /// Errors of [`curve_noisy`].
 #[derive(Clone, Debug, PartialEq)]
@@ -190,18 +201,19 @@ pub fn curve(t: &Triangulation) -> Vec<Edge> {
         remove(&mut adj, a, b);
     }
     // 4. End matching: mutual half-neighbour proposals among ends.
+    // `r` lies strictly beyond the perpendicular at `p` to `p`'s edge (or `p` has none).
+    let half = |p: usize, r: usize, adj: &[Vec<usize>]| {
+        adj[p]
+            .first()
+            .is_none_or(|&q| angle_sign(pts[p], pts[q], pts[r]) == Ordering::Less)
+    };
     let proposal = |p: usize, adj: &[Vec<usize>]| -> Option<usize> {
         let q = adj[p].first().copied();
         t.neighbors(VertexId::from_index(p))
             .map(|v| v.index())
             .filter(|&r| adj[r].len() <= 1 && !adj[p].contains(&r))
             .filter(|&r| q.is_some() || adj[r].len() == 1)
-            .filter(|&r| q.is_none_or(|q| angle_sign(pts[p], pts[q], pts[r]) == Ordering::Less))
-            .filter(|&r| {
-                adj[r]
-                    .first()
-                    .is_none_or(|&s| angle_sign(pts[r], pts[s], pts[p]) == Ordering::Less)
-            })
+            .filter(|&r| half(p, r, adj) || half(r, p, adj))
             .min_by(|&x, &y| by_distance(pts, p, x, y))
     };
     let ends: Vec<usize> = t
@@ -217,7 +229,17 @@ pub fn curve(t: &Triangulation) -> Vec<Edge> {
             && props
                 .binary_search_by(|x| x.0.cmp(&r))
                 .is_ok_and(|k| props[k].1 == Some(p))
-            && too_long(pts, &adj, p, r, MATCH_RATIO) == Some(false)
+            && too_long(
+                pts,
+                &adj,
+                p,
+                r,
+                if half(p, r, &adj) && half(r, p, &adj) {
+                    MATCH_RATIO
+                } else {
+                    CORNER_RATIO
+                },
+            ) == Some(false)
         {
             joins.push((p, r));
         }

@@ -8,7 +8,9 @@ use core::cmp::Ordering;
 
 use lune_delaunay::{triangulate, Algorithm, Point, VertexId};
 use lune_oracle::predicates::{dist2_q, dot_q, point_q, sign, PointQ};
-use lune_reconstruct::curve::{curve, curve_noisy, curve_points, denoise, MATCH_RATIO, RATIO};
+use lune_reconstruct::curve::{
+    curve, curve_noisy, curve_points, denoise, CORNER_RATIO, MATCH_RATIO, RATIO,
+};
 use lune_reconstruct::metrics::{graph_shape, normalize};
 use lune_reconstruct::{Noise, NoiseKind, Shape};
 use num_rational::BigRational;
@@ -104,6 +106,22 @@ fn open_curve_ends_keep_degree_one() {
                 }
                 assert_eq!(e, normalize(&s.edges), "{name} eps {eps} seed {seed}");
             }
+        }
+    }
+}
+
+#[test]
+fn right_angle_corners_of_the_square_and_zigzag_are_joined() {
+    // Piecewise samples (every corner sampled): the conservative crust drops
+    // the longer leg at each 90-degree corner; the corner-pair rule restores it.
+    // Measured on the sweep: 15/20 squares and 17/20 zigzags exact; here the
+    // instances of seed 1 at spacing 0.1 and 0.3 of the shortest side.
+    for name in ["square", "zigzag"] {
+        let p = Shape::named(name).unwrap().prepare();
+        for f in [0.1, 0.3] {
+            let s = p.piecewise(f * p.shortest_piece(), 0.3, 1).unwrap();
+            let e = curve_points(&s.points).unwrap();
+            assert_eq!(e, normalize(&s.edges), "{name} spacing {f}");
         }
     }
 }
@@ -323,6 +341,9 @@ fn oracle_curve(p: &[[f64; 2]], voronoi: &[[f64; 2]], dn: &[Vec<usize>]) -> Vec<
     }
     let obtuse =
         |v: usize, a: usize, b: usize| sign(&dot_q(&pq[v], &pq[a], &pq[b])) == Ordering::Less;
+    // r strictly beyond the perpendicular at v to v's edge (or v has none).
+    let half =
+        |adj: &[Vec<usize>], v: usize, r: usize| adj[v].first().is_none_or(|&qq| obtuse(v, qq, r));
     let prop = |v: usize| -> Option<usize> {
         if adj[v].len() > 1 {
             return None;
@@ -332,15 +353,19 @@ fn oracle_curve(p: &[[f64; 2]], voronoi: &[[f64; 2]], dn: &[Vec<usize>]) -> Vec<
             .copied()
             .filter(|&r| adj[r].len() <= 1 && !adj[v].contains(&r))
             .filter(|&r| !(adj[v].is_empty() && adj[r].is_empty()))
-            .filter(|&r| adj[v].first().is_none_or(|&qq| obtuse(v, qq, r)))
-            .filter(|&r| adj[r].first().is_none_or(|&s| obtuse(r, s, v)))
+            .filter(|&r| half(&adj, v, r) || half(&adj, r, v))
             .min_by(|&x, &y| by(v, x, y))
     };
     let props: Vec<Option<usize>> = (0..n).map(prop).collect();
     let mut joins = Vec::new();
     for v in 0..n {
         if let Some(r) = props[v] {
-            if v < r && props[r] == Some(v) && too_long(&adj, v, r, MATCH_RATIO) == Some(false) {
+            let ratio = if half(&adj, v, r) && half(&adj, r, v) {
+                MATCH_RATIO
+            } else {
+                CORNER_RATIO
+            };
+            if v < r && props[r] == Some(v) && too_long(&adj, v, r, ratio) == Some(false) {
                 joins.push((v, r));
             }
         }
