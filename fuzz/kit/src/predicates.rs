@@ -558,19 +558,43 @@ fn declining_stages(
     v: &[[f64; 2]],
 ) -> Vec<(&'static str, Option<Ordering>)> {
     match pred {
-        Pred::Orient2d => vec![("orient2d_error_free", stages::orient2d_error_free(p[0], p[1], p[2]))],
+        Pred::Orient2d => vec![(
+            "orient2d_error_free",
+            stages::orient2d_error_free(p[0], p[1], p[2]),
+        )],
         Pred::InCircle | Pred::InCirclePerturbed => vec![
-            ("in_circle_filter", stages::in_circle_filter(p[0], p[1], p[2], p[3])),
-            ("in_circle_error_free", stages::in_circle_error_free(p[0], p[1], p[2], p[3])),
-            ("in_circle_integer", stages::in_circle_integer(p[0], p[1], p[2], p[3])),
+            (
+                "in_circle_filter",
+                stages::in_circle_filter(p[0], p[1], p[2], p[3]),
+            ),
+            (
+                "in_circle_error_free",
+                stages::in_circle_error_free(p[0], p[1], p[2], p[3]),
+            ),
+            (
+                "in_circle_integer",
+                stages::in_circle_integer(p[0], p[1], p[2], p[3]),
+            ),
         ],
         Pred::CompareDistance => vec![
-            ("lengths_error_free", stages::lengths_error_free(p[0], p[1], p[0], p[2])),
-            ("lengths_integer", stages::lengths_integer(p[0], p[1], p[0], p[2])),
+            (
+                "lengths_error_free",
+                stages::lengths_error_free(p[0], p[1], p[0], p[2]),
+            ),
+            (
+                "lengths_integer",
+                stages::lengths_integer(p[0], p[1], p[0], p[2]),
+            ),
         ],
         Pred::CompareLengths => vec![
-            ("lengths_error_free", stages::lengths_error_free(p[0], p[1], p[2], p[3])),
-            ("lengths_integer", stages::lengths_integer(p[0], p[1], p[2], p[3])),
+            (
+                "lengths_error_free",
+                stages::lengths_error_free(p[0], p[1], p[2], p[3]),
+            ),
+            (
+                "lengths_integer",
+                stages::lengths_integer(p[0], p[1], p[2], p[3]),
+            ),
         ],
         Pred::DiametralSide => vec![
             ("dot_error_free", stages::dot_error_free(p[2], p[0], p[1])),
