@@ -92,6 +92,11 @@ pub(crate) struct Scanned {
     pub(crate) flags: Vec<u8>,
 }
 
+/// Kruskal reads the union–find nodes of the next `AHEAD` edges in one
+/// tight loop before uniting them: the loads are independent, so they are
+/// in flight together instead of one scattered miss after another.
+const AHEAD: usize = 32;
+
 /// Kruskal's forest: union–find (path halving, union by rank) whose node
 /// also holds the vertex's first tree edge, so that the NNG test reads the
 /// cache line `find` has just read.
@@ -311,28 +316,42 @@ impl Scanned {
         if !nng {
             // The tree alone: the plain union–find (4 bytes per vertex).
             let mut uf = UnionFind::new(pts.len());
-            for (a, b, _) in order.into_iter().map(unpack) {
+            for chunk in order.chunks(AHEAD) {
                 if left == 0 {
                     break;
                 }
-                if uf.union(a, b) {
-                    tree.push((a, b));
-                    left -= 1;
+                let touch = chunk.iter().fold(0, |t, &x| {
+                    let (a, b, _) = unpack(x);
+                    t ^ uf.peek(a) ^ uf.peek(b)
+                });
+                core::hint::black_box(touch);
+                for (a, b, _) in chunk.iter().map(|&x| unpack(x)) {
+                    if left > 0 && uf.union(a, b) {
+                        tree.push((a, b));
+                        left -= 1;
+                    }
                 }
             }
             return (tree, near);
         }
         let mut forest = Forest::new(pts.len());
-        for (a, b, k) in order.into_iter().map(unpack) {
-            let joined = left > 0 && forest.union(a, b);
-            if joined {
-                tree.push((a, b));
-                left -= 1;
-            }
-            let tied_a = forest.nearest(pts, a, b, k, joined);
-            let tied_b = forest.nearest(pts, b, a, k, joined);
-            if tied_a || tied_b {
-                near.push((a, b));
+        for chunk in order.chunks(AHEAD) {
+            let touch = chunk.iter().fold(0, |t, &x| {
+                let (a, b, _) = unpack(x);
+                t ^ forest.node[a as usize].parent ^ forest.node[b as usize].parent
+            });
+            core::hint::black_box(touch);
+            for (a, b, k) in chunk.iter().map(|&x| unpack(x)) {
+                let joined = left > 0 && forest.union(a, b);
+                if joined {
+                    tree.push((a, b));
+                    left -= 1;
+                }
+                let tied_a = forest.nearest(pts, a, b, k, joined);
+                let tied_b = forest.nearest(pts, b, a, k, joined);
+                if tied_a || tied_b {
+                    near.push((a, b));
+                }
             }
         }
         (tree, near)

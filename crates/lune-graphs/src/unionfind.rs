@@ -22,6 +22,13 @@ impl UnionFind {
         }
     }
 
+    /// The entry of `x` (a read with no effect: to bring it into the cache
+    /// ahead of [`Self::union`]).
+    #[inline]
+    pub(crate) fn peek(&self, x: u32) -> u32 {
+        self.parent[x as usize]
+    }
+
     /// The root of `x`'s set (path halving on the way).
     #[inline]
     pub(crate) fn find(&mut self, mut x: u32) -> u32 {
