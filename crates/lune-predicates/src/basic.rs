@@ -79,9 +79,9 @@ fn coord(p: Point) -> robust::Coord<f64> {
 /// # Exactness
 /// Exact for finite input inside the domain of [`crate::domain`], in three
 /// stages: Shewchuk's floating-point filter (error bound `(3 + 16ε)ε` times
-/// `|detleft| + |detright|`); the error-free stage of [`crate::errorfree`]
-/// (exact ties on grids and integers); Shewchuk's adaptive `orient2d`,
-/// through `robust`.
+/// `|detleft| + |detright|`); when the rounded determinant is exactly zero,
+/// the error-free stage of [`crate::errorfree`] (exact ties on grids and
+/// integers); Shewchuk's adaptive `orient2d`, through `robust`.
 ///
 /// # Degenerate cases
 /// Any two equal points, or three points on a line: [`Orientation::Collinear`].
@@ -108,9 +108,16 @@ pub fn orient2d(a: Point, b: Point, c: Point) -> Orientation {
 /// The stages after the filter, out of line so that the filtered path stays small.
 #[inline(never)]
 fn orient2d_exact(a: Point, b: Point, c: Point, det: f64) -> Orientation {
-    let d = [a.x - c.x, b.y - c.y, a.y - c.y, b.x - c.x];
-    let sign = orient_error_free(a, b, c, d, det)
-        .unwrap_or_else(|| robust_sign(robust::orient2d(coord(a), coord(b), coord(c))));
+    // The error-free stage only where it pays: an exact evaluation that the
+    // filter could not certify is (almost always) an exact zero, a tie; a
+    // rounded non-zero `det` goes straight to `robust` (exact either way).
+    let error_free = if det == 0.0 {
+        orient_error_free(a, b, c, [a.x - c.x, b.y - c.y, a.y - c.y, b.x - c.x], det)
+    } else {
+        None
+    };
+    let sign =
+        error_free.unwrap_or_else(|| robust_sign(robust::orient2d(coord(a), coord(b), coord(c))));
     match sign {
         Ordering::Greater => Orientation::CounterClockwise,
         Ordering::Less => Orientation::Clockwise,
