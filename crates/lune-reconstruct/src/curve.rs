@@ -306,26 +306,52 @@ pub struct Denoised {
     pub residual: Vec<f64>,
 }
 
+/// Reusable state of [`neighbourhood`]: the search heap and the "seen"
+/// marks (one stamp per vertex, so that no search clears or allocates).
+struct Search {
+    heap: std::collections::BinaryHeap<core::cmp::Reverse<(u64, u32)>>,
+    mark: Vec<u32>,
+}
+
+impl Search {
+    fn new(n: usize) -> Self {
+        Search {
+            heap: std::collections::BinaryHeap::new(),
+            mark: vec![u32::MAX; n],
+        }
+    }
+}
+
 /// The neighbourhood of `p` (step 1 of [`denoise`]): a best-first search
-/// from `p` over the graph `adj` (the EMST), keyed by the Euclidean
-/// distance to `p` (`p` first, ties by index), grows the region one point at
-/// a time; it stops at the first size `k >= MIN_NEIGHBOURS` whose covariance
-/// has eigenvalue ratio `<=` [`ELONGATION`], and otherwise, at
-/// [`MAX_NEIGHBOURS`] points (or when the search runs out), keeps the prefix
-/// with the smallest ratio (the most curve-like: growing further only adds
-/// curvature). `out` receives the region.
-fn neighbourhood(pts: &[Point], adj: &[Vec<u32>], p: usize, out: &mut Vec<u32>) {
+/// from `p` over the graph `adj` (the EMST, compressed rows `start`/`adj`),
+/// keyed by the Euclidean distance to `p` (`p` first, ties by index), grows
+/// the region one point at a time; it stops at the first size
+/// `k >= MIN_NEIGHBOURS` whose covariance has eigenvalue ratio `<=`
+/// [`ELONGATION`], and otherwise, at [`MAX_NEIGHBOURS`] points (or when the
+/// search runs out), keeps the prefix with the smallest ratio (the most
+/// curve-like: growing further only adds curvature). The region is
+/// appended to `out`.
+fn neighbourhood(
+    pts: &[Point],
+    (start, adj): (&[u32], &[u32]),
+    p: usize,
+    search: &mut Search,
+    out: &mut Vec<u32>,
+) {
     use core::cmp::Reverse;
-    use std::collections::BinaryHeap;
-    out.clear();
+    let base = out.len();
     let o = pts[p];
     let d2 = |q: usize| {
         let (dx, dy) = (pts[q].x - o.x, pts[q].y - o.y);
         dx * dx + dy * dy
     };
     // Min-heap on (distance, index); a non-negative f64 orders as its bits.
-    let mut heap: BinaryHeap<Reverse<(u64, u32)>> = BinaryHeap::new();
-    let mut seen: Vec<u32> = vec![p as u32];
+    // The keys are distinct (one entry per vertex), so the pop order is the
+    // key order whatever the heap's internals.
+    let heap = &mut search.heap;
+    heap.clear();
+    let stamp = p as u32;
+    search.mark[p] = stamp;
     heap.push(Reverse((0, p as u32)));
     let (mut sx, mut sy, mut sxx, mut sxy, mut syy) = (0.0, 0.0, 0.0, 0.0, 0.0);
     let mut best = (f64::INFINITY, 0);
@@ -337,7 +363,7 @@ fn neighbourhood(pts: &[Point], adj: &[Vec<u32>], p: usize, out: &mut Vec<u32>) 
         sxx += x * x;
         sxy += x * y;
         syy += y * y;
-        let k = out.len();
+        let k = out.len() - base;
         if k >= MIN_NEIGHBOURS {
             let kf = k as f64;
             let (mx, my) = (sx / kf, sy / kf);
@@ -355,15 +381,16 @@ fn neighbourhood(pts: &[Point], adj: &[Vec<u32>], p: usize, out: &mut Vec<u32>) 
         if k == MAX_NEIGHBOURS {
             break;
         }
-        for &r in &adj[q as usize] {
-            if !seen.contains(&r) {
-                seen.push(r);
+        let q = q as usize;
+        for &r in &adj[start[q] as usize..start[q + 1] as usize] {
+            if search.mark[r as usize] != stamp {
+                search.mark[r as usize] = stamp;
                 heap.push(Reverse((d2(r as usize).to_bits(), r)));
             }
         }
     }
     if best.1 > 0 {
-        out.truncate(best.1);
+        out.truncate(base + best.1);
     }
 }
 
@@ -373,7 +400,7 @@ fn neighbourhood(pts: &[Point], adj: &[Vec<u32>], p: usize, out: &mut Vec<u32>) 
 /// `nb`), then `y = a + b x + c x^2` fitted in the frame of that line with
 /// its origin at the foot of `p`; `p` moves to `(0, a)`. Returns the new
 /// point and the weighted RMS residual of the quadratic fit.
-fn project(pts: &[Point], p: usize, nb: &[u32]) -> (Point, f64) {
+fn project(pts: &[Point], p: usize, nb: &[u32], w: &mut Vec<(f64, f64, f64)>) -> (Point, f64) {
     let o = pts[p];
     let d2 = |q: Point| (q.x - o.x) * (q.x - o.x) + (q.y - o.y) * (q.y - o.y);
     let h2 = nb.iter().map(|&q| d2(pts[q as usize])).fold(0.0, f64::max);
@@ -381,18 +408,17 @@ fn project(pts: &[Point], p: usize, nb: &[u32]) -> (Point, f64) {
         return (o, 0.0);
     }
     // Work relative to p (smaller rounding for large coordinates).
-    let w: Vec<(f64, f64, f64)> = nb
-        .iter()
-        .map(|&q| {
-            let q = pts[q as usize];
-            ((-d2(q) / h2).exp(), q.x - o.x, q.y - o.y)
-        })
-        .collect();
+    w.clear();
+    w.extend(nb.iter().map(|&q| {
+        let q = pts[q as usize];
+        ((-d2(q) / h2).exp(), q.x - o.x, q.y - o.y)
+    }));
+    let w = &w[..];
     let sw: f64 = w.iter().map(|t| t.0).sum();
     let mx = w.iter().map(|t| t.0 * t.1).sum::<f64>() / sw;
     let my = w.iter().map(|t| t.0 * t.2).sum::<f64>() / sw;
     let (mut cxx, mut cxy, mut cyy) = (0.0, 0.0, 0.0);
-    for &(wi, x, y) in &w {
+    for &(wi, x, y) in w {
         let (x, y) = (x - mx, y - my);
         cxx += wi * x * x;
         cxy += wi * x * y;
@@ -405,7 +431,7 @@ fn project(pts: &[Point], p: usize, nb: &[u32]) -> (Point, f64) {
     let (fx, fy) = (mx + s0 * cs, my + s0 * sn);
     // Weighted least squares y = a + b x + c x^2 (normal equations).
     let mut m = [[0.0f64; 4]; 3];
-    for &(wi, x, y) in &w {
+    for &(wi, x, y) in w {
         let (dx, dy) = (x - fx, y - fy);
         let u = dx * cs + dy * sn;
         let v = -dx * sn + dy * cs;
@@ -421,7 +447,7 @@ fn project(pts: &[Point], p: usize, nb: &[u32]) -> (Point, f64) {
         0.0, 0.0, 0.0, // the line itself
     ]);
     let mut res = 0.0;
-    for &(wi, x, y) in &w {
+    for &(wi, x, y) in w {
         let (dx, dy) = (x - fx, y - fy);
         let u = dx * cs + dy * sn;
         let v = -dx * sn + dy * cs;
@@ -508,41 +534,73 @@ fn solve3(mut m: [[f64; 4]; 3]) -> Option<[f64; 3]> {
 pub fn denoise(t: &Triangulation) -> Denoised {
     let pts = t.points();
     let n = pts.len();
-    let mut adj: Vec<Vec<u32>> = vec![Vec::new(); n];
-    for &(a, b) in lune_graphs::emst(t).edges() {
-        adj[a as usize].push(b);
-        adj[b as usize].push(a);
+    // The EMST as compressed rows (neighbours in edge order, as pushed).
+    let tree = lune_graphs::emst(t);
+    let mut start = vec![0u32; n + 1];
+    for &(a, b) in tree.edges() {
+        start[a as usize + 1] += 1;
+        start[b as usize + 1] += 1;
     }
+    for i in 0..n {
+        start[i + 1] += start[i];
+    }
+    let mut fill = start.clone();
+    let mut adj = vec![0u32; start[n] as usize];
+    for &(a, b) in tree.edges() {
+        adj[fill[a as usize] as usize] = b;
+        fill[a as usize] += 1;
+        adj[fill[b as usize] as usize] = a;
+        fill[b as usize] += 1;
+    }
+    drop((tree, fill));
     let verts: Vec<usize> = t.vertices().map(|v| v.index()).collect();
-    let mut nbs: Vec<Vec<u32>> = vec![Vec::new(); n];
-    let mut buf = Vec::new();
+    // The neighbourhoods, compressed: `nbs[nb_start[p]..nb_start[p + 1]]`
+    // (empty for duplicates).
+    let mut nb_start = vec![0usize; n + 1];
+    let mut nbs: Vec<u32> = Vec::with_capacity(n * (MIN_NEIGHBOURS + 2));
+    let mut search = Search::new(n);
+    let mut next_v = 0;
     for &p in &verts {
-        neighbourhood(pts, &adj, p, &mut buf);
-        nbs[p] = buf.clone();
+        while next_v <= p {
+            nb_start[next_v] = nbs.len();
+            next_v += 1;
+        }
+        neighbourhood(pts, (&start, &adj), p, &mut search, &mut nbs);
     }
+    for s in &mut nb_start[next_v..] {
+        *s = nbs.len();
+    }
+    drop((search, start, adj));
+    let nb_of = |p: usize| &nbs[nb_start[p]..nb_start[p + 1]];
     let mut cur: Vec<Point> = pts.to_vec();
     let mut sigma = vec![0.0; n];
+    let mut w = Vec::with_capacity(MAX_NEIGHBOURS);
     for _ in 0..ROUNDS {
         let mut next = cur.clone();
         for &p in &verts {
-            let nb = &nbs[p];
-            let collinear = nb.iter().all(|&q| {
-                nb.iter().all(|&r| {
-                    orient2d(cur[p], cur[q as usize], cur[r as usize]) == Orientation::Collinear
-                })
-            });
-            if collinear {
+            let nb = nb_of(p);
+            if all_collinear(&cur, p, nb) {
                 sigma[p] = 0.0;
                 continue;
             }
-            let (np, s) = project(&cur, p, nb);
+            let (np, s) = project(&cur, p, nb, &mut w);
             next[p] = np;
             sigma[p] = s;
         }
         cur = next;
     }
-    let mut order = verts.clone();
-    order.sort_by(|&a, &b| sigma[a].total_cmp(&sigma[b]).then(a.cmp(&b)));
+    // Increasing sigma (total order), ties by index: the key of
+    // `f64::total_cmp`, then the index; the pairs are distinct, so an
+    // unstable sort gives the one order.
+    let total_key = |s: f64| {
+        let b = s.to_bits() as i64;
+        b ^ ((((b >> 63) as u64) >> 1) as i64)
+    };
+    let mut order: Vec<(i64, u32)> = verts
+        .iter()
+        .map(|&p| (total_key(sigma[p]), p as u32))
+        .collect();
+    order.sort_unstable();
     let mut kept = vec![false; n];
     let mut out = Denoised {
         points: Vec::new(),
@@ -550,10 +608,11 @@ pub fn denoise(t: &Triangulation) -> Denoised {
         residual: Vec::new(),
     };
     let mut sum: Vec<(f64, f64, f64)> = vec![(0.0, 0.0, 0.0); n];
-    for &q in &order {
+    for &(_, q) in &order {
+        let q = q as usize;
         let r = THIN * sigma[q];
         let near = if r > 0.0 {
-            nbs[q]
+            nb_of(q)
                 .iter()
                 .map(|&p| p as usize)
                 .find(|&p| kept[p] && compare_distance_to(cur[q], r, cur[p]) == Ordering::Less)
@@ -585,6 +644,22 @@ pub fn denoise(t: &Triangulation) -> Denoised {
         }
     }
     out
+}
+
+/// Whether every triple of `cur[p]` and the points `nb` is collinear (exact
+/// [`orient2d`]). Equivalent to testing all pairs `q, r` of `nb` against `p`,
+/// but linear: with `a` the first point of `nb` other than `cur[p]`, all
+/// triples are collinear iff every point lies on the line `cur[p] a`
+/// (triples with a repeated point are collinear and skipped).
+fn all_collinear(cur: &[Point], p: usize, nb: &[u32]) -> bool {
+    let o = cur[p];
+    let Some(a) = nb.iter().map(|&q| cur[q as usize]).find(|&q| q != o) else {
+        return true;
+    };
+    nb.iter().all(|&r| {
+        let c = cur[r as usize];
+        c == o || c == a || orient2d(o, a, c) == Orientation::Collinear
+    })
 }
 
 /// Taubin's smoothing weights `(lambda, mu)` of the last step of
