@@ -110,6 +110,11 @@ mod tests {
             (5, BETA_LUNE_ERRBOUND),
             (13, BETA_CIRCLE_ERRBOUND),
             (14, CIRCUMRADIUS_ERRBOUND),
+            // Shewchuk's: orient2d has depth 3 (differences, products; the
+            // last difference is free), incircle depth 10 (lifts and minors
+            // 4, their products 9, then one sum; the last sum is free).
+            (3, ORIENT_ERRBOUND_A),
+            (10, INCIRCLE_ERRBOUND_A),
         ] {
             assert!(
                 to_rational(c) >= required(k),
