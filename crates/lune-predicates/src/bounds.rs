@@ -62,6 +62,10 @@ pub(crate) const ORIENT_ERRBOUND_A: f64 = (3.0 + 16.0 * EPSILON) * EPSILON;
 /// Shewchuk's `iccerrboundA = (10 + 96ε)ε` for `incircle`, times the
 /// permanent (DCG 18(3), 1997, §4.5; `predicates.c`), the bound `robust`
 /// uses too.
+///
+/// Both are Shewchuk's, proven in his paper by a finer analysis than the
+/// rounding-depth lemma above, which would ask for `(3 + 27ε)ε` and
+/// `(10 + 230ε)ε`; so they are not in the depth test below.
 pub(crate) const INCIRCLE_ERRBOUND_A: f64 = (10.0 + 96.0 * EPSILON) * EPSILON;
 
 /// The filter: the sign of `det` when `|det|` exceeds `errbound · permanent`, else `None`.
@@ -110,11 +114,6 @@ mod tests {
             (5, BETA_LUNE_ERRBOUND),
             (13, BETA_CIRCLE_ERRBOUND),
             (14, CIRCUMRADIUS_ERRBOUND),
-            // Shewchuk's: orient2d has depth 3 (differences, products; the
-            // last difference is free), incircle depth 10 (lifts and minors
-            // 4, their products 9, then one sum; the last sum is free).
-            (3, ORIENT_ERRBOUND_A),
-            (10, INCIRCLE_ERRBOUND_A),
         ] {
             assert!(
                 to_rational(c) >= required(k),
