@@ -126,30 +126,75 @@ fn by_distance(pts: &[Point], p: usize, q: usize, r: usize) -> Ordering {
     compare_distance(pts[p], pts[q], pts[r]).then(q.cmp(&r))
 }
 
-fn remove(adj: &mut [Vec<usize>], a: usize, b: usize) {
-    adj[a].retain(|&x| x != b);
-    adj[b].retain(|&x| x != a);
+/// Adjacency of a graph of maximum degree 2 (the capped graph of
+/// [`curve`]): each vertex's neighbours in insertion order, without a heap
+/// allocation per vertex.
+struct Deg2 {
+    nb: Vec<[u32; 2]>,
+    len: Vec<u8>,
+}
+
+impl Deg2 {
+    fn of(&self, v: usize) -> &[u32] {
+        &self.nb[v][..usize::from(self.len[v])]
+    }
+
+    fn degree(&self, v: usize) -> usize {
+        usize::from(self.len[v])
+    }
+
+    fn contains(&self, v: usize, x: usize) -> bool {
+        self.of(v).contains(&(x as u32))
+    }
+
+    /// Appends `x` to `v`'s neighbours (the caller keeps the degree <= 2).
+    fn push(&mut self, v: usize, x: usize) {
+        let k = usize::from(self.len[v]);
+        self.nb[v][k] = x as u32;
+        self.len[v] += 1;
+    }
+
+    /// Removes `x` from `v`'s neighbours, keeping the order of the others.
+    fn drop_one(&mut self, v: usize, x: usize) {
+        let k = usize::from(self.len[v]);
+        if let Some(i) = self.nb[v][..k].iter().position(|&y| y as usize == x) {
+            self.nb[v].copy_within(i + 1..k, i);
+            self.len[v] -= 1;
+        }
+    }
+
+    fn remove(&mut self, a: usize, b: usize) {
+        self.drop_one(a, b);
+        self.drop_one(b, a);
+    }
 }
 
 /// The longest edge at `v` other than `(v, skip)`.
-fn longest_other(pts: &[Point], adj: &[Vec<usize>], v: usize, skip: usize) -> Option<usize> {
-    adj[v]
+fn longest_other(pts: &[Point], adj: &Deg2, v: usize, skip: usize) -> Option<usize> {
+    adj.of(v)
         .iter()
-        .copied()
+        .map(|&x| x as usize)
         .filter(|&x| x != skip)
         .max_by(|&x, &y| by_distance(pts, v, x, y))
 }
 
 /// Whether `pr` is too long against the reference edges at `p` and `r`
-/// (ignoring `pr` itself); `None` when neither end has another edge.
-fn too_long(pts: &[Point], adj: &[Vec<usize>], p: usize, r: usize, ratio: f64) -> Option<bool> {
-    let refs: Vec<(usize, usize)> = [(p, r), (r, p)]
-        .iter()
-        .filter_map(|&(v, s)| longest_other(pts, adj, v, s).map(|o| (v, o)))
-        .collect();
-    let (v, o) = refs
-        .into_iter()
-        .max_by(|&(a, b), &(c, d)| compare_lengths(pts[a], pts[b], pts[c], pts[d]))?;
+/// (ignoring `pr` itself); `None` when neither end has another edge. Of two
+/// equally long references, the one at `r` is taken (as `Iterator::max_by`
+/// would).
+fn too_long(pts: &[Point], adj: &Deg2, p: usize, r: usize, ratio: f64) -> Option<bool> {
+    let at_p = longest_other(pts, adj, p, r).map(|o| (p, o));
+    let at_r = longest_other(pts, adj, r, p).map(|o| (r, o));
+    let (v, o) = match (at_p, at_r) {
+        (Some((a, b)), Some((c, d))) => {
+            if compare_lengths(pts[a], pts[b], pts[c], pts[d]) == Ordering::Greater {
+                (a, b)
+            } else {
+                (c, d)
+            }
+        }
+        (x, y) => x.or(y)?,
+    };
     Some(longer_than_ratio(pts[p], pts[r], pts[v], pts[o], ratio))
 }
 
@@ -171,55 +216,105 @@ fn too_long(pts: &[Point], adj: &[Vec<usize>], p: usize, r: usize, ratio: f64) -
 pub fn curve(t: &Triangulation) -> Vec<Edge> {
     let pts = t.points();
     let n = pts.len();
-    let mut adj: Vec<Vec<usize>> = vec![Vec::new(); n];
-    for &(a, b) in lune_graphs::conservative_crust(t).edges() {
-        adj[a as usize].push(b as usize);
-        adj[b as usize].push(a as usize);
+    // The conservative crust as compressed rows (neighbours in edge order).
+    let crust = lune_graphs::conservative_crust(t);
+    let mut start = vec![0u32; n + 1];
+    for &(a, b) in crust.edges() {
+        start[a as usize + 1] += 1;
+        start[b as usize + 1] += 1;
     }
+    for i in 0..n {
+        start[i + 1] += start[i];
+    }
+    let mut fill = start.clone();
+    let mut row = vec![0u32; start[n] as usize];
+    for &(a, b) in crust.edges() {
+        row[fill[a as usize] as usize] = b;
+        fill[a as usize] += 1;
+        row[fill[b as usize] as usize] = a;
+        fill[b as usize] += 1;
+    }
+    drop((crust, fill));
+    let row_of = |v: usize| &row[start[v] as usize..start[v + 1] as usize];
     // 2. Degree cap: an edge survives iff both ends keep it among their two
-    // shortest.
-    let keep_of = |v: usize, adj: &[Vec<usize>]| -> Vec<usize> {
-        let mut s = adj[v].clone();
-        s.sort_by(|&x, &y| by_distance(pts, v, x, y));
-        s.truncate(2);
-        s
+    // shortest (`by_distance` is a strict order, so the two are unique).
+    let kept: Vec<([u32; 2], u8)> = (0..n)
+        .map(|v| {
+            let (mut k, mut len) = ([0u32; 2], 0u8);
+            for &x in row_of(v) {
+                let x = x as usize;
+                let closer = |y: u32| by_distance(pts, v, x, y as usize) == Ordering::Less;
+                match len {
+                    0 => {
+                        k[0] = x as u32;
+                        len = 1;
+                    }
+                    1 => {
+                        if closer(k[0]) {
+                            k = [x as u32, k[0]];
+                        } else {
+                            k[1] = x as u32;
+                        }
+                        len = 2;
+                    }
+                    _ => {
+                        if closer(k[0]) {
+                            k = [x as u32, k[0]];
+                        } else if closer(k[1]) {
+                            k[1] = x as u32;
+                        }
+                    }
+                }
+            }
+            (k, len)
+        })
+        .collect();
+    let keeps = |v: usize, x: usize| kept[v].0[..usize::from(kept[v].1)].contains(&(x as u32));
+    let mut adj = Deg2 {
+        nb: vec![[0; 2]; n],
+        len: vec![0; n],
     };
-    let kept: Vec<Vec<usize>> = (0..n).map(|v| keep_of(v, &adj)).collect();
     for v in 0..n {
-        adj[v].retain(|&x| kept[v].contains(&x) && kept[x].contains(&v));
+        for &x in row_of(v) {
+            if keeps(v, x as usize) && keeps(x as usize, v) {
+                adj.push(v, x as usize);
+            }
+        }
     }
+    drop((kept, row, start));
     // 3. Long-edge cut, decided on the capped graph (order-independent).
     let mut cut = Vec::new();
     for a in 0..n {
-        for &b in &adj[a] {
+        for &b in adj.of(a) {
+            let b = b as usize;
             if a < b && too_long(pts, &adj, a, b, RATIO) == Some(true) {
                 cut.push((a, b));
             }
         }
     }
     for (a, b) in cut {
-        remove(&mut adj, a, b);
+        adj.remove(a, b);
     }
     // 4. End matching: mutual half-neighbour proposals among ends.
     // `r` lies strictly beyond the perpendicular at `p` to `p`'s edge (or `p` has none).
-    let half = |p: usize, r: usize, adj: &[Vec<usize>]| {
-        adj[p]
+    let half = |p: usize, r: usize, adj: &Deg2| {
+        adj.of(p)
             .first()
-            .is_none_or(|&q| angle_sign(pts[p], pts[q], pts[r]) == Ordering::Less)
+            .is_none_or(|&q| angle_sign(pts[p], pts[q as usize], pts[r]) == Ordering::Less)
     };
-    let proposal = |p: usize, adj: &[Vec<usize>]| -> Option<usize> {
-        let q = adj[p].first().copied();
+    let proposal = |p: usize, adj: &Deg2| -> Option<usize> {
+        let q = adj.of(p).first().copied();
         t.neighbors(VertexId::from_index(p))
             .map(|v| v.index())
-            .filter(|&r| adj[r].len() <= 1 && !adj[p].contains(&r))
-            .filter(|&r| q.is_some() || adj[r].len() == 1)
+            .filter(|&r| adj.degree(r) <= 1 && !adj.contains(p, r))
+            .filter(|&r| q.is_some() || adj.degree(r) == 1)
             .filter(|&r| half(p, r, adj) || half(r, p, adj))
             .min_by(|&x, &y| by_distance(pts, p, x, y))
     };
     let ends: Vec<usize> = t
         .vertices()
         .map(|v| v.index())
-        .filter(|&v| adj[v].len() <= 1)
+        .filter(|&v| adj.degree(v) <= 1)
         .collect();
     let props: Vec<(usize, Option<usize>)> = ends.iter().map(|&p| (p, proposal(p, &adj))).collect();
     let mut joins = Vec::new();
@@ -244,12 +339,20 @@ pub fn curve(t: &Triangulation) -> Vec<Edge> {
             joins.push((p, r));
         }
     }
+    // Each end is in at most one join (the proposals are mutual), so the
+    // degree stays at most 2.
     for (p, r) in joins {
-        adj[p].push(r);
-        adj[r].push(p);
+        adj.push(p, r);
+        adj.push(r, p);
     }
     let mut out: Vec<Edge> = (0..n)
-        .flat_map(|a| adj[a].iter().filter(move |&&b| a < b).map(move |&b| (a, b)))
+        .flat_map(|a| {
+            adj.of(a)
+                .iter()
+                .map(|&b| b as usize)
+                .filter(move |&b| a < b)
+                .map(move |b| (a, b))
+        })
         .collect();
     out.sort_unstable();
     out
