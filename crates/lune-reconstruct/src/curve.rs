@@ -692,52 +692,91 @@ pub fn denoise(t: &Triangulation) -> Denoised {
         }
         cur = next;
     }
-    // Increasing sigma (total order), ties by index: the key of
-    // `f64::total_cmp`, then the index; the pairs are distinct, so an
-    // unstable sort gives the one order.
+    // 3. Thinning. The rule reads as a loop over the points in order of
+    // increasing (sigma, index), each kept unless an earlier kept point of
+    // its neighbourhood is near. The decision at `q` depends only on the
+    // decisions at earlier points, so it is made here by a memoised
+    // depth-first resolution in index order (same decisions, local memory
+    // access), and the merged coordinates are summed afterwards in the
+    // loop's order (the same sums, bit for bit). `before` is that order:
+    // the key of `f64::total_cmp`, then the index.
     let total_key = |s: f64| {
         let b = s.to_bits() as i64;
         b ^ ((((b >> 63) as u64) >> 1) as i64)
     };
-    let mut order: Vec<(i64, u32)> = verts
+    let key: Vec<i64> = sigma.iter().map(|&s| total_key(s)).collect();
+    let before = |p: usize, q: usize| (key[p], p) < (key[q], q);
+    // `into[q]`: UNKNOWN, KEPT, or the kept point `q` merges into (vertex
+    // indices are u32 and fewer than u32::MAX - 1).
+    const UNKNOWN: u32 = u32::MAX;
+    const KEPT: u32 = u32::MAX - 1;
+    let mut into = vec![UNKNOWN; n];
+    let mut stack: Vec<(u32, u32)> = Vec::new();
+    for &v in &verts {
+        if into[v] != UNKNOWN {
+            continue;
+        }
+        stack.push((v as u32, 0));
+        while let Some(top) = stack.last_mut() {
+            let q = top.0 as usize;
+            let r = THIN * sigma[q];
+            let nb = nb_of(q);
+            let mut k = top.1 as usize;
+            let mut result = KEPT;
+            let mut pending = None;
+            if r > 0.0 {
+                while k < nb.len() {
+                    let p = nb[k] as usize;
+                    if before(p, q) && compare_distance_to(cur[q], r, cur[p]) == Ordering::Less {
+                        match into[p] {
+                            KEPT => {
+                                result = p as u32;
+                                break;
+                            }
+                            UNKNOWN => {
+                                pending = Some(p);
+                                break;
+                            }
+                            _ => {}
+                        }
+                    }
+                    k += 1;
+                }
+            }
+            if let Some(p) = pending {
+                top.1 = k as u32;
+                stack.push((p as u32, 0));
+            } else {
+                into[q] = result;
+                stack.pop();
+            }
+        }
+    }
+    // The merges, by target and then in the loop's order.
+    let mut merges: Vec<(u32, i64, u32)> = verts
         .iter()
-        .map(|&p| (total_key(sigma[p]), p as u32))
+        .filter(|&&q| into[q] < KEPT)
+        .map(|&q| (into[q], key[q], q as u32))
         .collect();
-    order.sort_unstable();
-    let mut kept = vec![false; n];
+    merges.sort_unstable();
     let mut out = Denoised {
         points: Vec::new(),
         source: Vec::new(),
         residual: Vec::new(),
     };
-    let mut sum: Vec<(f64, f64, f64)> = vec![(0.0, 0.0, 0.0); n];
-    for &(_, q) in &order {
-        let q = q as usize;
-        let r = THIN * sigma[q];
-        let near = if r > 0.0 {
-            nb_of(q)
-                .iter()
-                .map(|&p| p as usize)
-                .find(|&p| kept[p] && compare_distance_to(cur[q], r, cur[p]) == Ordering::Less)
-        } else {
-            None
-        };
-        match near {
-            None => {
-                kept[q] = true;
-                sum[q] = (cur[q].x, cur[q].y, 1.0);
-            }
-            Some(p) => {
-                sum[p].0 += cur[q].x;
-                sum[p].1 += cur[q].y;
-                sum[p].2 += 1.0;
-            }
-        }
-    }
+    let mut j = 0;
     for &p in &verts {
-        if kept[p] {
-            let c = if sum[p].2 > 1.0 {
-                Point::new(sum[p].0 / sum[p].2, sum[p].1 / sum[p].2)
+        if into[p] == KEPT {
+            let mut sum = (cur[p].x, cur[p].y, 1.0);
+            while j < merges.len() && merges[j].0 as usize == p {
+                let q = merges[j].2 as usize;
+                sum.0 += cur[q].x;
+                sum.1 += cur[q].y;
+                sum.2 += 1.0;
+                j += 1;
+            }
+            let c = if sum.2 > 1.0 {
+                Point::new(sum.0 / sum.2, sum.1 / sum.2)
             } else {
                 cur[p]
             };
