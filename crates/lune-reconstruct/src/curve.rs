@@ -627,7 +627,12 @@ fn solve3(mut m: [[f64; 4]; 3]) -> Option<[f64; 3]> {
 /// # Complexity
 /// After the triangulation: the EMST (`O(n log n)`, Kruskal on Delaunay
 /// edges), then `O(k log k)` per point for the region and `O(k)` per fit
-/// and per thinning test: `O(n log n)` overall.
+/// and per thinning test: `O(n log n)` overall. The thinning's order is not
+/// materialised by a sort: each decision depends only on earlier points of
+/// its own neighbourhood, so they are resolved by a memoised depth-first
+/// pass in index order (local memory access on samples given in curve
+/// order), and only the merged points are sorted, to sum them in the
+/// rule's order. No allocation per point (compressed rows, reused buffers).
 ///
 /// # Exactness
 /// The projected points and `sigma` are `f64` constructions (inexact).
