@@ -84,7 +84,7 @@ pub(crate) fn sort_and_dedup_keyed(points: &[Point]) -> (Vec<Keyed>, Vec<u32>) {
         })
         .collect();
     // Ties (duplicates) by input index, so the first occurrence leads its run.
-    keyed.sort_unstable_by_key(|k| (k.kx, k.ky, k.id));
+    sort_keyed(&mut keyed);
     let mut rep = vec![0u32; n];
     let mut w = 0;
     for i in 0..keyed.len() {
@@ -99,6 +99,82 @@ pub(crate) fn sort_and_dedup_keyed(points: &[Point]) -> (Vec<Keyed>, Vec<u32>) {
     }
     keyed.truncate(w);
     (keyed, rep)
+}
+
+/// Below this many points [`sort_keyed`] is a comparison sort (the radix
+/// passes' fixed cost, six 2048-bucket histograms, would dominate).
+const RADIX_MIN: usize = 1 << 10;
+/// Above this many points [`sort_keyed`] is a comparison sort too: once the
+/// two 24-byte-record arrays outgrow the cache, each radix pass's scattered
+/// writes cost more than pattern-defeating quicksort's cache-friendly
+/// partitions (measured: radix 2x faster at 10^5 uniform points, 1.4–2x
+/// slower from 3·10^5 up).
+const RADIX_MAX: usize = 1 << 17;
+/// Bits per digit of the radix passes on `kx` (six passes cover 64 bits).
+const DIGIT_BITS: u32 = 11;
+const BUCKETS: usize = 1 << DIGIT_BITS;
+const PASSES: usize = 64_usize.div_ceil(DIGIT_BITS as usize);
+
+/// Sort `v`, given in increasing `id` order, by `(kx, ky, id)`: the same
+/// (unique) order as `sort_unstable_by_key(|k| (k.kx, k.ky, k.id))`.
+///
+/// An LSD radix sort on `kx` (11-bit digits, a pass skipped when all keys
+/// share its digit, as the sign and exponent bits of clustered input do) is
+/// stable, so it leaves `(kx, id)` order; each run of equal `kx` is then
+/// sorted by `(ky, id)`. O(n) for the passes plus O(r log r) per run of
+/// length r (runs are long only on grid-like input). Outside
+/// `RADIX_MIN..=RADIX_MAX` points it is `sort_unstable_by_key` itself.
+fn sort_keyed(v: &mut Vec<Keyed>) {
+    let n = v.len();
+    if !(RADIX_MIN..=RADIX_MAX).contains(&n) {
+        v.sort_unstable_by_key(|k| (k.kx, k.ky, k.id));
+        return;
+    }
+    let mask = BUCKETS as u64 - 1;
+    let mut hist = vec![0u32; PASSES * BUCKETS];
+    for k in v.iter() {
+        for (p, h) in hist.chunks_exact_mut(BUCKETS).enumerate() {
+            h[((k.kx >> (p as u32 * DIGIT_BITS)) & mask) as usize] += 1;
+        }
+    }
+    let mut buf = vec![
+        Keyed {
+            kx: 0,
+            ky: 0,
+            id: 0
+        };
+        n
+    ];
+    let mut offsets = vec![0usize; BUCKETS];
+    for (p, h) in hist.chunks_exact(BUCKETS).enumerate() {
+        if h.iter().any(|&c| c as usize == n) {
+            continue; // every key has the same digit here: the pass is the identity
+        }
+        let mut sum = 0;
+        for (o, &c) in offsets.iter_mut().zip(h) {
+            *o = sum;
+            sum += c as usize;
+        }
+        let shift = p as u32 * DIGIT_BITS;
+        for k in v.iter() {
+            let d = ((k.kx >> shift) & mask) as usize;
+            buf[offsets[d]] = *k;
+            offsets[d] += 1;
+        }
+        std::mem::swap(v, &mut buf);
+    }
+    let mut i = 0;
+    while i < n {
+        let x = v[i].kx;
+        let mut j = i + 1;
+        while j < n && v[j].kx == x {
+            j += 1;
+        }
+        if j - i > 1 {
+            v[i..j].sort_unstable_by_key(|k| (k.ky, k.id));
+        }
+        i = j;
+    }
 }
 
 /// [`sort_and_dedup_keyed`] split into `(sorted distinct points, their input
@@ -153,16 +229,25 @@ impl Axis {
     }
 }
 
+/// Ranges of at most this many points are cut vertically only (sorted along
+/// `X`, Guibas–Stolfi's plain recursion below), not alternately: one small
+/// sort is cheaper than a median selection per level, and at this size the
+/// strips stay short. Measured (CPU s, min of 5–9 runs, 12–32 tried):
+/// 16 is 5–15 % faster than alternating down to the leaves on 10^6 uniform,
+/// grid and limaçon points and 10^5 circle points, and even on 10^5 uniform.
+const VERTICAL_BELOW: usize = 16;
+
 /// Dwyer's alternating cuts: rearrange `v` so that at every node of the
-/// recursion (halves split at `len / 2`) the first half holds the points
-/// smallest along the node's axis, the axes alternating by level, and the
-/// leaves (2 or 3 points) are sorted along theirs. O(n log n) (a median
+/// recursion (halves split at `len / 2`) with more than [`VERTICAL_BELOW`]
+/// points the first half holds the points smallest along the node's axis,
+/// the axes alternating by level, and every smaller range is sorted along
+/// `X` (it is then triangulated with vertical cuts). O(n log n) (a median
 /// selection per node). `v` arrives sorted along `X`, so `X` nodes need no
-/// selection.
+/// selection while the order lasts.
 fn alternate_axes(v: &mut [Keyed], axis: Axis, sorted_x: bool) {
-    if v.len() <= 3 {
-        if !(sorted_x && axis == Axis::X) {
-            v.sort_unstable_by(|a, b| axis.cmp_keys(a, b));
+    if v.len() <= VERTICAL_BELOW {
+        if !sorted_x {
+            v.sort_unstable_by(|a, b| Axis::X.cmp_keys(a, b));
         }
         return;
     }
@@ -314,8 +399,10 @@ impl DivideConquer<'_> {
     /// `hi - lo >= 2`; the points are distinct; `pts[lo..mid]` precede
     /// `pts[mid..hi]` along `axis` (`mid = lo + (hi - lo) / 2`), and each
     /// half is arranged the same way along the other axis (with alternating
-    /// cuts; without, the whole range is sorted lexicographically and `axis`
-    /// is always `X`). A leaf range (2 or 3 points) is sorted along `axis`.
+    /// cuts, for ranges of more than [`VERTICAL_BELOW`] points; a smaller
+    /// range, and without alternating cuts the whole range, is sorted
+    /// lexicographically and recursed with `axis = X`). A leaf range (2 or 3
+    /// points) is sorted along `axis`.
     ///
     /// # Exit
     /// Returns `(ldo, rdo)`: `ldo` is the counter-clockwise hull edge out of
@@ -346,6 +433,14 @@ impl DivideConquer<'_> {
                 }
                 Orientation::Collinear => (a, b.sym()),
             };
+        }
+        if self.alternate && n <= VERTICAL_BELOW {
+            // `alternate_axes` sorted this range along X: vertical cuts from
+            // here down. The caller only walks the hull from the returned edge.
+            self.alternate = false;
+            let r = self.recurse(lo, hi, Axis::X);
+            self.alternate = true;
+            return r;
         }
         let mid = lo + n / 2;
         let (mut ldo, mut ldi, mut rdi, mut rdo);
@@ -488,6 +583,126 @@ mod tests {
         assert!(l[..lm].iter().all(|a| l[lm..]
             .iter()
             .all(|b| Axis::Y.cmp_keys(a, b) == Ordering::Less)));
+    }
+
+    use proptest::prelude::*;
+
+    /// `PROPTEST_CASES` (default 256), as the integration tests read it.
+    fn cases() -> ProptestConfig {
+        let n = std::env::var("PROPTEST_CASES")
+            .ok()
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(256);
+        ProptestConfig::with_cases(n)
+    }
+
+    fn keyed(pts: &[Point]) -> Vec<Keyed> {
+        pts.iter()
+            .enumerate()
+            .map(|(i, p)| Keyed {
+                kx: key(p.x),
+                ky: key(p.y),
+                id: i as u32,
+            })
+            .collect()
+    }
+
+    /// `sort_keyed` leaves exactly the order of the comparison sort on
+    /// `(kx, ky, id)` (compared by id: the order is total, so unique).
+    fn assert_sort_keyed_matches(pts: &[Point]) {
+        let mut a = keyed(pts);
+        let mut b = a.clone();
+        sort_keyed(&mut a);
+        b.sort_unstable_by_key(|k| (k.kx, k.ky, k.id));
+        let ia: Vec<u32> = a.iter().map(|k| k.id).collect();
+        let ib: Vec<u32> = b.iter().map(|k| k.id).collect();
+        assert_eq!(ia, ib);
+    }
+
+    /// A coordinate: a small integer (ties, grids, duplicates), a uniform
+    /// number in [0, 1), or any finite float (huge, tiny, subnormal, ±0).
+    fn coord() -> impl Strategy<Value = f64> {
+        prop_oneof![
+            (-4i32..4).prop_map(f64::from),
+            0.0..1.0f64,
+            any::<f64>().prop_filter("finite", |x| x.is_finite()),
+            Just(-0.0),
+        ]
+    }
+
+    proptest! {
+        #![proptest_config(cases())]
+
+        /// Mixed inputs on the radix path (sizes around its bounds too).
+        #[test]
+        fn sort_keyed_matches_comparison_sort_on_mixed_coordinates(
+            v in prop::collection::vec((coord(), coord()), 1000..2400),
+        ) {
+            let pts: Vec<Point> = v.iter().map(|&(x, y)| Point::new(x, y)).collect();
+            assert_sort_keyed_matches(&pts);
+        }
+
+        /// A grid with many duplicates: long runs of equal x.
+        #[test]
+        fn sort_keyed_matches_comparison_sort_on_duplicate_laden_grids(
+            v in prop::collection::vec((0u8..12, 0u8..12), 1024..3000),
+            scale in prop_oneof![Just(1.0), Just(1e-300), Just(1e300), Just(-3.5)],
+        ) {
+            let pts: Vec<Point> = v
+                .iter()
+                .map(|&(x, y)| Point::new(f64::from(x) * scale, f64::from(y) * scale))
+                .collect();
+            assert_sort_keyed_matches(&pts);
+        }
+    }
+
+    /// Uniform points at the radix path's upper bound and past it (the
+    /// comparison sort takes over), and a constant-x column (one run).
+    #[test]
+    fn sort_keyed_matches_comparison_sort_at_size_bounds() {
+        let mut s = 0x1234_5678_9abc_def0u64;
+        let mut r = || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for n in [RADIX_MIN - 1, RADIX_MIN, RADIX_MAX, RADIX_MAX + 1] {
+            let pts: Vec<Point> = (0..n).map(|_| Point::new(r(), r())).collect();
+            assert_sort_keyed_matches(&pts);
+        }
+        let column: Vec<Point> = (0..5000)
+            .map(|i| Point::new(2.0, ((i * 37) % 101) as f64))
+            .collect();
+        assert_sort_keyed_matches(&column);
+    }
+
+    /// Around the switch to vertical cuts (ranges of `VERTICAL_BELOW` points):
+    /// collinear rows, columns and diagonals and small grids give the same
+    /// triangulation with alternating and with vertical cuts, and pass the checker.
+    #[test]
+    fn alternating_and_vertical_cuts_agree_near_the_switch_size() {
+        for n in 4..=4 * VERTICAL_BELOW + 3 {
+            let sets: [Vec<Point>; 4] = [
+                (0..n).map(|i| Point::new(i as f64, 0.0)).collect(),
+                (0..n)
+                    .map(|i| Point::new(0.0, ((i * 7) % n) as f64))
+                    .collect(),
+                (0..n)
+                    .map(|i| Point::new(i as f64, 2.0 * i as f64))
+                    .collect(),
+                (0..n)
+                    .map(|i| Point::new((i % 5) as f64, (i / 5) as f64))
+                    .collect(),
+            ];
+            for pts in &sets {
+                let a = triangulate_with(pts, true);
+                let b = triangulate_with(pts, false);
+                a.check().expect("alternating cuts");
+                b.check().expect("vertical cuts");
+                assert_eq!(a.edges(), b.edges(), "n = {n}");
+            }
+        }
     }
 
     /// Both cut strategies give the same triangulation (it is unique).
