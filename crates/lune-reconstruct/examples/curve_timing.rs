@@ -114,8 +114,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
     let (r, wt, wc) = timed(|| curve_noisy(&noisy.points));
     let (q, e) = r?;
+    // The whole call less the triangulation timed above (same points): the
+    // issue's "after the triangulation" figure, Taubin smoothing included.
     println!(
-        "curve_noisy whole (with its triangulation) {wt:.3}s [{wc:.2}]: {} points, {} edges, checksum {:016x}",
+        "curve_noisy whole (with its triangulation) {wt:.3}s [{wc:.2}], less the delaunay {:.3}s [{:.2}] (ratio {:.2} [{:.2}]): \
+         {} points, {} edges, checksum {:016x}",
+        wt - dt,
+        wc - dc,
+        (wt - dt) / dt,
+        (wc - dc) / dc,
         q.len(),
         e.len(),
         checksum(&q, &e)

@@ -853,17 +853,23 @@ pub fn curve_noisy(points: &[Point]) -> Result<(Vec<Point>, Vec<Edge>), CurveErr
         .map_err(|e| CurveError::Triangulation(e.to_string()))?;
     let d = denoise(&t);
     let edges = curve_points(&d.points)?;
-    let mut adj: Vec<Vec<usize>> = vec![Vec::new(); d.points.len()];
+    // `curve`'s output has maximum degree 2.
+    let mut adj = Deg2 {
+        nb: vec![[0; 2]; d.points.len()],
+        len: vec![0; d.points.len()],
+    };
     for &(a, b) in &edges {
-        adj[a].push(b);
-        adj[b].push(a);
+        adj.push(a, b);
+        adj.push(b, a);
     }
     let step = |src: &[Point], w: f64| -> Vec<Point> {
         src.iter()
             .enumerate()
-            .map(|(i, &p)| match adj[i][..] {
-                [a, b] if orient2d(src[a], p, src[b]) != Orientation::Collinear => {
-                    let (a, b) = (src[a], src[b]);
+            .map(|(i, &p)| match *adj.of(i) {
+                [a, b]
+                    if orient2d(src[a as usize], p, src[b as usize]) != Orientation::Collinear =>
+                {
+                    let (a, b) = (src[a as usize], src[b as usize]);
                     Point::new(
                         p.x + w * (0.5 * (a.x + b.x) - p.x),
                         p.y + w * (0.5 * (a.y + b.y) - p.y),
