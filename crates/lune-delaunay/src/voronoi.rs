@@ -19,7 +19,7 @@
 //! is made up; use [`Voronoi::clip`] to draw.
 
 use crate::triangulation::{FaceId, Triangulation, VertexId};
-use lune_predicates::Point;
+use lune_predicates::{lexicographic, Point};
 
 /// A corner of a Voronoi cell.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -112,8 +112,21 @@ pub struct Voronoi<'a> {
     centres: Vec<Point>,
 }
 
-/// Circumcentre of `a, b, c` (inexact construction, computed relative to `a`).
+/// Circumcentre of the ccw triangle `a, b, c` (an inexact construction).
+///
+/// Computed relative to the lexicographically smallest corner (the triple is
+/// rotated first, which keeps it counter-clockwise), so the rounded result
+/// depends on the three points only, not on which corner the mesh happens
+/// to list first: both triangulation algorithms give bit-identical Voronoi
+/// vertices, and so do the constructions built on them (crust, CR's `clip`).
 pub(crate) fn circumcentre(a: Point, b: Point, c: Point) -> Point {
+    let (a, b, c) = if lexicographic(a, b).is_le() && lexicographic(a, c).is_le() {
+        (a, b, c)
+    } else if lexicographic(b, c).is_le() {
+        (b, c, a)
+    } else {
+        (c, a, b)
+    };
     let (bx, by) = (b.x - a.x, b.y - a.y);
     let (cx, cy) = (c.x - a.x, c.y - a.y);
     let b2 = bx * bx + by * by;

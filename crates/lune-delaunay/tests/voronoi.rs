@@ -255,3 +255,47 @@ proptest! {
         verify_voronoi(&p)?;
     }
 }
+
+/// Each Voronoi vertex keyed by its triangle's sorted corners, with the bits
+/// of the computed circumcentre.
+fn keyed_centres(t: &Triangulation) -> Vec<([usize; 3], [u64; 2])> {
+    let v = t.voronoi();
+    let mut out: Vec<([usize; 3], [u64; 2])> = t
+        .triangles()
+        .iter()
+        .zip(v.vertices())
+        .map(|(tri, c)| {
+            let mut k = tri.map(|x| x.index());
+            k.sort_unstable();
+            (k, [c.x.to_bits(), c.y.to_bits()])
+        })
+        .collect();
+    out.sort_unstable();
+    out
+}
+
+/// The circumcentre is computed from a canonical corner, so the two
+/// algorithms (whose meshes list the corners of a triangle from different
+/// edges) give bit-identical Voronoi vertices, not just equal triangles.
+fn same_voronoi_bits(p: &[Point]) -> Result<(), TestCaseError> {
+    let a = triangulate(p, Algorithm::DivideAndConquer).unwrap();
+    let b = triangulate(p, Algorithm::BowyerWatson).unwrap();
+    prop_assert_eq!(keyed_centres(&a), keyed_centres(&b));
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(cases())]
+
+    #[test]
+    fn dc_and_bw_voronoi_vertices_are_bit_identical(
+        v in prop::collection::vec((-1.0f64..1.0, -1.0f64..1.0), 3..200),
+        shift in -40i32..40,
+    ) {
+        // Shifted far from the origin, where the corner a circumcentre is
+        // computed from changes its rounding.
+        let s = 2f64.powi(shift);
+        let p: Vec<Point> = v.into_iter().map(|(x, y)| Point::new(x + s, y - s)).collect();
+        same_voronoi_bits(&p)?;
+    }
+}
