@@ -70,6 +70,7 @@
 use core::cmp::Ordering;
 
 use lune_delaunay::{triangulate, Algorithm, Triangulation, VertexId};
+use lune_graphs::Adjacency;
 use lune_predicates::{
     angle_sign, compare_distance, compare_distance_to, compare_lengths, orient2d, Orientation,
     Point,
@@ -216,26 +217,9 @@ fn too_long(pts: &[Point], adj: &Deg2, p: usize, r: usize, ratio: f64) -> Option
 pub fn curve(t: &Triangulation) -> Vec<Edge> {
     let pts = t.points();
     let n = pts.len();
-    // The conservative crust as compressed rows (neighbours in edge order).
-    let crust = lune_graphs::conservative_crust(t);
-    let mut start = vec![0u32; n + 1];
-    for &(a, b) in crust.edges() {
-        start[a as usize + 1] += 1;
-        start[b as usize + 1] += 1;
-    }
-    for i in 0..n {
-        start[i + 1] += start[i];
-    }
-    let mut fill = start.clone();
-    let mut row = vec![0u32; start[n] as usize];
-    for &(a, b) in crust.edges() {
-        row[fill[a as usize] as usize] = b;
-        fill[a as usize] += 1;
-        row[fill[b as usize] as usize] = a;
-        fill[b as usize] += 1;
-    }
-    drop((crust, fill));
-    let row_of = |v: usize| &row[start[v] as usize..start[v + 1] as usize];
+    // The conservative crust as compressed rows (neighbours increasing).
+    let rows = lune_graphs::conservative_crust(t).adjacency();
+    let row_of = |v: usize| rows.neighbors(v);
     // 2. Degree cap: an edge survives iff both ends keep it among their two
     // shortest (`by_distance` is a strict order, so the two are unique).
     let kept: Vec<([u32; 2], u8)> = (0..n)
@@ -281,7 +265,7 @@ pub fn curve(t: &Triangulation) -> Vec<Edge> {
             }
         }
     }
-    drop((kept, row, start));
+    drop((kept, rows));
     // 3. Long-edge cut, decided on the capped graph (order-independent).
     let mut cut = Vec::new();
     for a in 0..n {
@@ -436,7 +420,7 @@ impl Search {
 /// appended to `out`.
 fn neighbourhood(
     pts: &[Point],
-    (start, adj): (&[u32], &[u32]),
+    tree: &Adjacency,
     p: usize,
     search: &mut Search,
     out: &mut Vec<u32>,
@@ -485,7 +469,7 @@ fn neighbourhood(
             break;
         }
         let q = q as usize;
-        for &r in &adj[start[q] as usize..start[q + 1] as usize] {
+        for &r in tree.neighbors(q) {
             if search.mark[r as usize] != stamp {
                 search.mark[r as usize] = stamp;
                 heap.push(Reverse((d2(r as usize).to_bits(), r)));
@@ -642,25 +626,8 @@ fn solve3(mut m: [[f64; 4]; 3]) -> Option<[f64; 3]> {
 pub fn denoise(t: &Triangulation) -> Denoised {
     let pts = t.points();
     let n = pts.len();
-    // The EMST as compressed rows (neighbours in edge order, as pushed).
-    let tree = lune_graphs::emst(t);
-    let mut start = vec![0u32; n + 1];
-    for &(a, b) in tree.edges() {
-        start[a as usize + 1] += 1;
-        start[b as usize + 1] += 1;
-    }
-    for i in 0..n {
-        start[i + 1] += start[i];
-    }
-    let mut fill = start.clone();
-    let mut adj = vec![0u32; start[n] as usize];
-    for &(a, b) in tree.edges() {
-        adj[fill[a as usize] as usize] = b;
-        fill[a as usize] += 1;
-        adj[fill[b as usize] as usize] = a;
-        fill[b as usize] += 1;
-    }
-    drop((tree, fill));
+    // The EMST as compressed rows (neighbours increasing).
+    let tree = lune_graphs::emst(t).adjacency();
     let verts: Vec<usize> = t.vertices().map(|v| v.index()).collect();
     // The neighbourhoods, compressed: `nbs[nb_start[p]..nb_start[p + 1]]`
     // (empty for duplicates).
@@ -673,12 +640,12 @@ pub fn denoise(t: &Triangulation) -> Denoised {
             nb_start[next_v] = nbs.len();
             next_v += 1;
         }
-        neighbourhood(pts, (&start, &adj), p, &mut search, &mut nbs);
+        neighbourhood(pts, &tree, p, &mut search, &mut nbs);
     }
     for s in &mut nb_start[next_v..] {
         *s = nbs.len();
     }
-    drop((search, start, adj));
+    drop((search, tree));
     let nb_of = |p: usize| &nbs[nb_start[p]..nb_start[p + 1]];
     let mut cur: Vec<Point> = pts.to_vec();
     let mut sigma = vec![0.0; n];
