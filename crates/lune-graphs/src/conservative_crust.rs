@@ -81,8 +81,13 @@ fn voronoi_vertex_in_domain(c: Point) -> Option<Point> {
 /// ```
 pub fn conservative_crust(t: &Triangulation) -> Graph {
     let m = Mesh::new(t);
-    let vor = t.voronoi();
-    let centres = vor.vertices();
+    // Each face's Voronoi vertex made safe for the predicate once, not per test.
+    let centres: Vec<Option<Point>> = t
+        .voronoi()
+        .vertices()
+        .iter()
+        .map(|&c| voronoi_vertex_in_domain(c))
+        .collect();
     let mut search = DiskSearch::new(m.n());
     let mut edges = Vec::new();
     m.for_each_edge(|a, b, s| {
@@ -94,8 +99,7 @@ pub fn conservative_crust(t: &Triangulation) -> Graph {
             f != NO_FACE && {
                 // A circumcentre that is not finite or huge lies outside every diametral
                 // disk of in-domain sites; the exact predicate must not see it.
-                voronoi_vertex_in_domain(centres[f as usize])
-                    .is_some_and(|c| diametral_side(pa, pb, c) != DiskSide::Outside)
+                centres[f as usize].is_some_and(|c| diametral_side(pa, pb, c) != DiskSide::Outside)
             }
         };
         if in_d(m.face[s]) || in_d(m.face[m.prev(a, s)]) {
