@@ -454,20 +454,27 @@ fn key_levels(rows: &[Row]) -> Vec<(f64, f64)> {
     k
 }
 
+/// The header and rule lines of a markdown table: the fixed `lead` columns,
+/// then one column per algorithm.
+fn table_header(lead: &[&str], algos: &[String]) -> String {
+    let mut s = String::from("|");
+    for c in lead.iter().copied().chain(algos.iter().map(String::as_str)) {
+        let _ = write!(s, " {c} |");
+    }
+    s.push_str("\n|");
+    for _ in 0..lead.len() + algos.len() {
+        s.push_str("---|");
+    }
+    s.push('\n');
+    s
+}
+
 /// Markdown table: success rate (and mean F1 where defined) per algorithm
 /// (columns) and eps/noise level (rows), plus the share of instances where
 /// the RNG held every truth edge.
 pub fn markdown_table(rows: &[Row]) -> String {
     let algos = algos_in(rows);
-    let mut s = String::from("| eps | noise | instances | RNG ⊇ truth |");
-    for a in &algos {
-        let _ = write!(s, " {a} |");
-    }
-    s.push_str("\n|---|---|---|---|");
-    for _ in &algos {
-        s.push_str("---|");
-    }
-    s.push('\n');
+    let mut s = table_header(&["eps", "noise", "instances", "RNG ⊇ truth"], &algos);
     for (eps, noise) in key_levels(rows) {
         let at: Vec<&Row> = rows
             .iter()
@@ -522,15 +529,7 @@ pub fn markdown_table(rows: &[Row]) -> String {
 /// `crwn-finite`) on the same instance.
 pub fn noisy_summary(rows: &[Row], reference: &str) -> String {
     let algos = algos_in(rows);
-    let mut s = String::from("| eps | noise | per sample | instances |");
-    for a in &algos {
-        let _ = write!(s, " {a} |");
-    }
-    s.push_str("\n|---|---|---|---|");
-    for _ in &algos {
-        s.push_str("---|");
-    }
-    s.push('\n');
+    let mut s = table_header(&["eps", "noise", "per sample", "instances"], &algos);
     let median = |mut v: Vec<f64>| -> f64 {
         if v.is_empty() {
             return f64::NAN;
