@@ -57,7 +57,7 @@ pub enum SampleError {
     /// Adaptive (eps) sampling asked of a shape whose local feature size
     /// vanishes somewhere (a sharp corner or a self-intersection).
     NotSmooth(String),
-    /// Adaptive sampling would need more than this many points.
+    /// The sample (eps-adaptive or piecewise) would need more than this many points.
     TooManyPoints(usize),
 }
 
@@ -70,10 +70,10 @@ impl fmt::Display for SampleError {
             SampleError::BadParameter(p) => write!(f, "bad sampling parameter: {p}"),
             SampleError::NotSmooth(s) => write!(
                 f,
-                "shape `{s}` has sharp corners or crossings (local feature size 0): use uniform sampling"
+                "shape `{s}` has sharp corners or crossings (local feature size 0): use uniform or piecewise sampling"
             ),
             SampleError::TooManyPoints(n) => {
-                write!(f, "adaptive sampling would need more than {n} points")
+                write!(f, "the sample would need more than {n} points (use a larger eps or spacing)")
             }
         }
     }
