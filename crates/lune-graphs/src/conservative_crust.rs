@@ -5,9 +5,8 @@ use crate::gabriel::is_gabriel;
 use crate::mesh::{Mesh, NO_FACE};
 use crate::search::DiskSearch;
 use crate::Graph;
-use core::cmp::Ordering;
-use lune_delaunay::{Point, Triangulation};
-use lune_predicates::{compare_lengths, diametral_side, DiskSide};
+use lune_delaunay::{FaceId, Point, Triangulation};
+use lune_predicates::{diametral_side, DiskSide};
 
 /// 2^300 (checked in the tests).
 const FAR: f64 = 2.037_035_976_334_486e90;
@@ -47,18 +46,22 @@ fn voronoi_vertex_in_domain(c: Point) -> Option<Point> {
 ///
 /// # Algorithm
 /// Gabriel candidates; reject if the circumcentre of an incident triangle is
-/// in `D`; otherwise search every triangle incident to a site of the open
-/// disk `B(p, 4|pq|)` (complete disk search, crate docs). Why that suffices:
-/// a triangle with exact circumcentre `w ∈ D` and radius `R` has its
-/// vertices at distance `R ≤ |pw|` (empty circle, `p` a site) from `w`, so
-/// within `2|pw| < 2|pq|` of `p`; a computed circumcentre `w'` within `|pq|`
-/// of the exact one keeps them within `4|pq|`.
+/// in `D`; otherwise test the circumcentre of every triangle incident to a
+/// site of the open disk `B(p, (5/2)|pq|)` (complete disk search, crate
+/// docs; each triangle once), and the centres of the "flat" triangles
+/// directly. Why that suffices: a triangle with exact circumcentre `w` and
+/// radius `R` has its vertices at distance `R ≤ |pw|` (empty circle, `p` a
+/// site) from `w`, so within `2|pw|` of `p`. The computed centre `w'` is
+/// within [`centre_error`]'s `δ` of `w`; when `δ ≤ R'/8` and `w' ∈ D`,
+/// `δ ≤ |pq|/6` and the vertices are within `2(|pq| + δ) < (5/2)|pq|` of `p`.
+/// The triangles with `δ > R'/8` (extreme slivers, rare) form the flat list,
+/// sorted by `x` and searched by the `x`-range of `D`.
 ///
 /// # Exactness
-/// Circumcentres are *inexact* constructions; given them, the tests are the
-/// exact [`diametral_side`] and [`compare_lengths`] (on points scaled by 4,
-/// exact). Completeness holds when every computed circumcentre is within
-/// `|pq|` of the exact one, which fails only for extreme slivers.
+/// Circumcentres are *inexact* constructions (lune-delaunay's, snapped by
+/// [`voronoi_vertex_in_domain`]); given them, the tests are the exact
+/// [`diametral_side`], and the result is exactly the definition over those
+/// computed centres (the `f64` search bound only ever admits more sites).
 ///
 /// # Complexity
 /// O(n) expected after the triangulation for uniform points.
@@ -81,14 +84,12 @@ fn voronoi_vertex_in_domain(c: Point) -> Option<Point> {
 /// ```
 pub fn conservative_crust(t: &Triangulation) -> Graph {
     let m = Mesh::new(t);
-    // Each face's Voronoi vertex made safe for the predicate once, not per test.
-    let centres: Vec<Option<Point>> = t
-        .voronoi()
-        .vertices()
-        .iter()
-        .map(|&c| voronoi_vertex_in_domain(c))
-        .collect();
+    let faces = Faces::new(t);
     let mut search = DiskSearch::new(m.n());
+    // Per face: the last edge (a stamp) whose search tested its circumcentre
+    // (a face has up to three corners in the disk; it is tested once).
+    let mut tested = vec![0u32; faces.centre.len()];
+    let mut stamp = 0u32;
     let mut edges = Vec::new();
     m.for_each_edge(|a, b, s| {
         if !is_gabriel(&m, a, b, s) {
@@ -96,27 +97,37 @@ pub fn conservative_crust(t: &Triangulation) -> Graph {
         }
         let (pa, pb) = (m.pt(a), m.pt(b));
         let in_d = |f: u32| {
-            f != NO_FACE && {
-                // A circumcentre that is not finite or huge lies outside every diametral
-                // disk of in-domain sites; the exact predicate must not see it.
-                centres[f as usize].is_some_and(|c| diametral_side(pa, pb, c) != DiskSide::Outside)
-            }
+            f != NO_FACE
+                && faces.centre[f as usize]
+                    .is_some_and(|c| diametral_side(pa, pb, c) != DiskSide::Outside)
         };
         if in_d(m.face[s]) || in_d(m.face[m.prev(a, s)]) {
             return;
         }
-        let around = |v: u32| m.range(v).any(|slot| in_d(m.face[slot]));
-        if around(a) {
+        stamp = stamp.wrapping_add(1);
+        if stamp == 0 {
+            tested.iter_mut().for_each(|x| *x = 0);
+            stamp = 1;
+        }
+        let mut around = |v: u32| {
+            m.range(v).any(|slot| {
+                let f = m.face[slot];
+                f != NO_FACE && tested[f as usize] != stamp && {
+                    tested[f as usize] = stamp;
+                    in_d(f)
+                }
+            })
+        };
+        if around(a) || faces.flat_centre_in(pa, pb) {
             return;
         }
-        let (sa, sb) = (
-            Point::new(4.0 * pa.x, 4.0 * pa.y),
-            Point::new(4.0 * pb.x, 4.0 * pb.y),
-        );
+        // Every site with |pv| < (5/2)|pq| passes (a superset is harmless:
+        // the search only has to cover that disk, module docs).
+        let reach = SEARCH_RADIUS2 * key(pa, pb) * (1.0 + 1e-12) + f64::MIN_POSITIVE;
         let found = search.any(
             |v| m.neighbors(v).iter().copied(),
             a,
-            |v| compare_lengths(pa, m.pt(v), sa, sb) == Ordering::Less,
+            |v| key(pa, m.pt(v)) < reach,
             around,
         );
         if !found {
@@ -126,10 +137,188 @@ pub fn conservative_crust(t: &Triangulation) -> Graph {
     m.graph(edges)
 }
 
+/// `(5/2)²`: the search radius, in units of `|pq|`, squared.
+const SEARCH_RADIUS2: f64 = 6.25;
+
+/// `u = 2⁻⁵³`.
+const U: f64 = f64::EPSILON / 2.0;
+
+/// The squared length of `pq` in `f64` (within `6u` of the exact value).
+#[inline]
+fn key(p: Point, q: Point) -> f64 {
+    let (dx, dy) = (q.x - p.x, q.y - p.y);
+    dx * dx + dy * dy
+}
+
+/// The Voronoi vertices as the conservative crust tests them.
+struct Faces {
+    /// Per face: its computed circumcentre made safe for the exact test
+    /// ([`voronoi_vertex_in_domain`]), `None` if it is in no diametral disk.
+    centre: Vec<Option<Point>>,
+    /// The centres of the faces too flat for [`centre_error`]'s guarantee
+    /// (`error > R'/8`), sorted by `x`: the disk search may not reach their
+    /// corners, so they are tested directly.
+    flat: Vec<Point>,
+}
+
+impl Faces {
+    fn new(t: &Triangulation) -> Self {
+        let computed = t.voronoi();
+        let mut flat = Vec::new();
+        let centre = computed
+            .vertices()
+            .iter()
+            .enumerate()
+            .map(|(f, &w)| {
+                let c = voronoi_vertex_in_domain(w)?;
+                let [a, b, d] = t.triangle(FaceId::from_index(f)).map(|v| t.point(v));
+                let radius2 = key(a, w);
+                let sure = centre_error(a, b, d, w)
+                    .is_some_and(|e| 64.0 * e * e * (1.0 + 1e-12) <= radius2);
+                if !sure {
+                    flat.push(c);
+                }
+                Some(c)
+            })
+            .collect();
+        flat.sort_unstable_by(|p, q| p.x.total_cmp(&q.x));
+        Faces { centre, flat }
+    }
+
+    /// Does the centre of a flat face lie in the closed diametral disk of `pq`?
+    /// Checks the centres whose `x` lies in a (generously widened) `x`-range
+    /// of the disk.
+    fn flat_centre_in(&self, p: Point, q: Point) -> bool {
+        if self.flat.is_empty() {
+            return false;
+        }
+        let r = 0.5 * key(p, q).sqrt() * (1.0 + 1e-9) + f64::MIN_POSITIVE;
+        let (lo, hi) = (p.x.min(q.x), p.x.max(q.x));
+        let mid = 0.5 * (lo + hi);
+        let (from, to) = (mid - r - 1e-9 * mid.abs(), mid + r + 1e-9 * mid.abs());
+        let start = self.flat.partition_point(|c| c.x < from);
+        self.flat[start..]
+            .iter()
+            .take_while(|c| c.x <= to)
+            .any(|&c| diametral_side(p, q, c) != DiskSide::Outside)
+    }
+}
+
+/// An upper bound on the distance between `w`, the circumcentre of the
+/// triangle `abc` as lune-delaunay computes it (from its lexicographically
+/// smallest corner `o`, with the differences `b' = b - o`, `c' = c - o`:
+/// `o + (c'_y |b'|² - b'_y |c'|², b'_x |c'|² - c'_x |b'|²) / d`,
+/// `d = 2 (b'_x c'_y - b'_y c'_x)`), and the exact circumcentre; `None` when
+/// the triangle is too flat to bound it (its determinant is not certainly
+/// nonzero).
+///
+/// With `L` the longest edge and `u = 2⁻⁵³`: each numerator is off by at most
+/// `14u L³` (seven roundings on terms of size `L³`), `d` by at most `16u L²`;
+/// `|d|` is at least `dlo = |d̃| - 16u (|b_x c_y| + |b_y c_x|)` (from any
+/// corner), so the quotient is off by at most
+/// `(16u L³ + 20u L² R)/(dlo - 20u L²) + u R`, per coordinate, with
+/// `R ≤ L³/dlo` the circumradius; the final addition adds `u |w|`. The bound
+/// returned is four times the sum over both coordinates (room for the
+/// roundings of the bound itself), plus the snapping to multiples of
+/// `2⁻⁵³⁷` ([`voronoi_vertex_in_domain`]). Checked against exact rational
+/// circumcentres in the tests.
+fn centre_error(a: Point, b: Point, c: Point, w: Point) -> Option<f64> {
+    let (bx, by, cx, cy) = (b.x - a.x, b.y - a.y, c.x - a.x, c.y - a.y);
+    let (l, r) = (bx * cy, by * cx);
+    let det = 2.0 * (l - r);
+    let l2 = key(a, b).max(key(b, c)).max(key(c, a)) * (1.0 + 8.0 * U);
+    let dlo = det.abs() - 16.0 * U * (l.abs() + r.abs());
+    let dd = dlo - 20.0 * U * l2;
+    // NaN and non-positive: refused.
+    if dd.partial_cmp(&0.0) != Some(core::cmp::Ordering::Greater) {
+        return None;
+    }
+    let l3 = l2 * l2.sqrt() * (1.0 + 2.0 * U);
+    let radius = l3 / dlo;
+    let per = (16.0 * U * l3 + 20.0 * U * l2 * radius) / dd + U * radius;
+    let e = 4.0 * (2.0 * per + U * (w.x.abs() + w.y.abs())) + 2f64.powi(-535);
+    e.is_finite().then_some(e)
+}
+
 #[cfg(test)]
 mod tests {
-    use super::{voronoi_vertex_in_domain, FAR, GRID};
-    use lune_delaunay::Point;
+    use super::{centre_error, voronoi_vertex_in_domain, FAR, GRID};
+    use lune_delaunay::{triangulate, Algorithm, FaceId, Point};
+    use lune_oracle::predicates::to_rational;
+    use num_rational::BigRational;
+
+    /// The exact circumcentre of `abc` (a non-degenerate triangle).
+    fn exact_centre(a: Point, b: Point, c: Point) -> [BigRational; 2] {
+        let q = |p: Point| [to_rational(p.x), to_rational(p.y)];
+        let ([ax, ay], [bx, by], [cx, cy]) = (q(a), q(b), q(c));
+        let (bx, by, cx, cy) = (&bx - &ax, &by - &ay, &cx - &ax, &cy - &ay);
+        let b2 = &bx * &bx + &by * &by;
+        let c2 = &cx * &cx + &cy * &cy;
+        let two = BigRational::from_integer(2.into());
+        let d = two * (&bx * &cy - &by * &cx);
+        [
+            ax + (&cy * &b2 - &by * &c2) / &d,
+            ay + (&bx * &c2 - &cx * &b2) / &d,
+        ]
+    }
+
+    #[test]
+    fn centre_error_bounds_the_computed_circumcentre() {
+        // Families: unit-size triangles; small ones far from the origin (the
+        // final addition's rounding dominates); nearly flat ones (the
+        // determinant's); and scaled ones. Deterministic xorshift.
+        let mut s = 0x2545_f491_4f6c_dd1du64;
+        let mut unit = move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut bounded, mut refused) = (0, 0);
+        for i in 0..3000i32 {
+            let (off, size) = match i % 4 {
+                0 => (0.0, 1.0),
+                1 => (2f64.powi(20 + (i % 30)), 1.0),
+                2 => (0.5, 2f64.powi(-(i % 40))),
+                _ => (-3.0, 1.0),
+            };
+            let a = Point::new(off + size * unit(), off + size * unit());
+            let b = Point::new(off + size * unit(), off + size * unit());
+            let c = if i % 4 == 3 {
+                // Nearly on the line ab: 2^-k of |ab| off it.
+                let t = unit();
+                let h = 2f64.powi(-(i % 50));
+                Point::new(
+                    a.x + t * (b.x - a.x) - h * (b.y - a.y),
+                    a.y + t * (b.y - a.y) + h * (b.x - a.x),
+                )
+            } else {
+                Point::new(off + size * unit(), off + size * unit())
+            };
+            let Ok(t) = triangulate(&[a, b, c], Algorithm::DivideAndConquer) else {
+                continue;
+            };
+            if t.num_triangles() != 1 {
+                continue;
+            }
+            let w = t.voronoi().vertices()[0];
+            let [p, q, r] = t.triangle(FaceId::from_index(0)).map(|v| t.point(v));
+            let Some(e) = centre_error(p, q, r, w) else {
+                refused += 1;
+                continue;
+            };
+            bounded += 1;
+            let [x, y] = exact_centre(p, q, r);
+            let (dx, dy) = (to_rational(w.x) - x, to_rational(w.y) - y);
+            let e = to_rational(e);
+            assert!(
+                &dx * &dx + &dy * &dy <= &e * &e,
+                "bound {e} too small for {p:?} {q:?} {r:?}"
+            );
+        }
+        assert!(bounded > 2500, "{bounded} bounded");
+        assert!(refused > 0, "the flattest triangles are refused");
+    }
 
     #[test]
     fn domain_constants_are_powers_of_two() {
