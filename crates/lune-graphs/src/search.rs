@@ -27,8 +27,9 @@
 //! Linear in the number of sites inside the disk plus their degrees; for
 //! uniform points and an edge of typical length, a handful of sites.
 
+use crate::fused::{certainly_shorter, key};
 use core::cmp::Ordering;
-use lune_delaunay::{EdgeRef, Triangulation};
+use lune_delaunay::{EdgeRef, Point, Triangulation};
 use lune_predicates::compare_distance;
 
 pub(crate) struct DiskSearch {
@@ -37,15 +38,20 @@ pub(crate) struct DiskSearch {
     stack: Vec<u32>,
     edges: Vec<EdgeRef>,
     /// The sites seen by the current [`DiskSearch::lune_has_site`], while
-    /// there are few of them (a scan of a short list in L1 instead of a
-    /// random access into `mark`).
-    seen: Vec<u32>,
+    /// there are few of them: an open-addressing set in L1 (entries
+    /// `generation << 32 | site`, so no clearing between searches) instead of
+    /// a random access into `mark`.
+    seen: Box<[u64; SEEN_SLOTS]>,
+    /// Generation of the current search in `seen` (never 0).
+    generation: u64,
+    /// Sites in `seen` for the current search.
+    seen_len: usize,
     /// The current search outgrew `seen` and uses `mark` with `stamp`.
     big: bool,
 }
 
-/// Up to this many sites a search remembers them in a list.
-const SMALL_SEARCH: usize = 48;
+/// Slots of the small set (a power of two); it holds up to half as many sites.
+const SEEN_SLOTS: usize = 128;
 
 impl DiskSearch {
     pub(crate) fn new(n: usize) -> Self {
@@ -54,7 +60,9 @@ impl DiskSearch {
             stamp: 0,
             stack: Vec::new(),
             edges: Vec::new(),
-            seen: Vec::with_capacity(SMALL_SEARCH),
+            seen: Box::new([0; SEEN_SLOTS]),
+            generation: 0,
+            seen_len: 0,
             big: false,
         }
     }
@@ -68,18 +76,39 @@ impl DiskSearch {
             *m = self.stamp;
             return fresh;
         }
-        if self.seen.contains(&w) {
-            return false;
+        let entry = self.generation << 32 | u64::from(w);
+        // Fibonacci hashing of the site index, linear probing.
+        let mut i = (w.wrapping_mul(0x9e37_79b9) >> 25) as usize;
+        loop {
+            let slot = &mut self.seen[i];
+            if *slot == entry {
+                return false;
+            }
+            if *slot >> 32 != self.generation {
+                *slot = entry;
+                break;
+            }
+            i = (i + 1) % SEEN_SLOTS;
         }
-        self.seen.push(w);
-        if self.seen.len() > SMALL_SEARCH {
+        self.seen_len += 1;
+        if self.seen_len > SEEN_SLOTS / 2 {
             let stamp = self.next_stamp();
-            for &v in &self.seen {
-                self.mark[v as usize] = stamp;
+            for &x in self.seen.iter() {
+                if x >> 32 == self.generation {
+                    self.mark[(x & u64::from(u32::MAX)) as usize] = stamp;
+                }
             }
             self.big = true;
         }
         true
+    }
+
+    /// Start a new search in `seen`.
+    #[inline]
+    fn clear_seen(&mut self) {
+        self.generation += 1;
+        self.seen_len = 0;
+        self.big = false;
     }
 
     fn next_stamp(&mut self) -> u32 {
@@ -101,11 +130,24 @@ impl DiskSearch {
         let pts = t.points();
         let (a, b) = (t.org(e).index(), t.dest(e).index());
         let (pa, pb) = (pts[a], pts[b]);
-        self.big = false;
-        self.seen.clear();
+        self.clear_seen();
         // `b` is on the circle: not in the open disk, never a witness (and
         // an exact tie would cost the slow path).
-        self.seen.extend([a as u32, b as u32]);
+        self.first_visit(a as u32);
+        self.first_visit(b as u32);
+        // |xw| < |ab|: the float keys decide when certain
+        // ([`certainly_shorter`]), else the exact predicate.
+        let kab = key(pa, pb);
+        let closer = |x: Point, w: Point, y: Point| {
+            let k = key(x, w);
+            if certainly_shorter(k, kab) {
+                true
+            } else if certainly_shorter(kab, k) {
+                false
+            } else {
+                compare_distance(x, w, y) == Ordering::Less
+            }
+        };
         self.edges.clear();
         self.edges.push(e);
         while let Some(first) = self.edges.pop() {
@@ -114,9 +156,9 @@ impl DiskSearch {
                 let w = t.dest(f).index();
                 if self.first_visit(w as u32) {
                     let pw = pts[w];
-                    if compare_distance(pa, pw, pb) == Ordering::Less {
+                    if closer(pa, pw, pb) {
                         // In B(a, |ab|); a witness iff also |bw| < |ab|.
-                        if compare_distance(pb, pw, pa) == Ordering::Less {
+                        if closer(pb, pw, pa) {
                             return true;
                         }
                         self.edges.push(f.sym());
