@@ -624,6 +624,12 @@ fn solve3(mut m: [[f64; 4]; 3]) -> Option<[f64; 3]> {
 /// choice, not a topological decision). The collinearity and thinning
 /// decisions are exact predicates on the points they are made on.
 pub fn denoise(t: &Triangulation) -> Denoised {
+    denoise_groups(t).0
+}
+
+/// [`denoise`], and for each input vertex the kept point (index into
+/// `points`) that stands for it (`u32::MAX` for duplicates).
+pub(crate) fn denoise_groups(t: &Triangulation) -> (Denoised, Vec<u32>) {
     let pts = t.points();
     let n = pts.len();
     // The EMST as compressed rows (neighbours increasing).
@@ -757,7 +763,19 @@ pub fn denoise(t: &Triangulation) -> Denoised {
             out.residual.push(sigma[p]);
         }
     }
-    out
+    // Group of every input vertex: its kept point's output index.
+    let mut slot = vec![u32::MAX; n];
+    for (k, &p) in out.source.iter().enumerate() {
+        slot[p] = k as u32;
+    }
+    let group: Vec<u32> = (0..n)
+        .map(|q| match into[q] {
+            KEPT => slot[q],
+            UNKNOWN => u32::MAX,
+            p => slot[p as usize],
+        })
+        .collect();
+    (out, group)
 }
 
 /// Whether every triple of `cur[p]` and the points `nb` is collinear (exact
@@ -776,24 +794,41 @@ fn all_collinear(cur: &[Point], p: usize, nb: &[u32]) -> bool {
     })
 }
 
-/// Taubin's smoothing weights `(lambda, mu)` of the last step of
-/// [`curve_noisy`] (G. Taubin, "A signal processing approach to fair surface
-/// design", SIGGRAPH 1995).
-pub const TAUBIN: (f64, f64) = (0.5, -0.53);
+pub use crate::smooth::{CV_POSITIONS, MAX_HALF_WINDOW, MIN_HALF_WINDOW};
 
 /// Noisy samples: [`denoise`] (moving-least-squares projection and
-/// thinning), then [`curve`] on the kept, projected points, then one Taubin
-/// smoothing pair along the result ([`TAUBIN`]): every vertex `p` of degree
-/// 2 with neighbours `a`, `b` moves to `p + w ((a + b)/2 - p)`, first with
-/// `w = 0.5` (shrinks), then, on the moved points, with `w = -0.53`
-/// (inflates back, so that convex parts do not shrink); ends, isolated
-/// points and vertices exactly collinear with their two neighbours (exact
-/// `orient2d`) stay. The edges are those [`curve`] found on the denoised points
-/// (the smoothing moves points, it decides nothing).
+/// thinning), then [`curve`] on the kept, projected points, then a smoothing
+/// along the result: each component is an ordered path or cycle, and each of
+/// its points moves onto a circle fitted along it.
+///
+/// 1. **Reconstruction**: the edges are [`curve`] of [`denoise`]'s points
+///    and are final (the smoothing moves points, it decides nothing).
+/// 2. **Data**: each kept point stands for a group of input points (itself
+///    and those the thinning merged into it); the circle fits use the mean
+///    of the group's *input* coordinates, whose errors are independent from
+///    point to point (the projected points share their neighbours'
+///    regions).
+/// 3. **Smoothing** (module docs of `smooth.rs`; Taubin's algebraic circle
+///    fit, IEEE PAMI 13(11), 1991): for a component of at least
+///    `2 MIN_HALF_WINDOW + 1` points, one half-width `k` in
+///    [`MIN_HALF_WINDOW`]`..=`[`MAX_HALF_WINDOW`] chosen by leave-one-out
+///    cross-validation over up to [`CV_POSITIONS`] positions; each point
+///    moves to the closest point of the circle (or line) fitted to the
+///    `2k + 1` group means around it along the component (wrapping on a
+///    cycle, one-sided near the ends of a path). Circles carry no curvature
+///    bias on arcs; a window whose means are exactly collinear (exact
+///    `orient2d`) is not fitted and its point stays where [`denoise`] put it.
+/// 4. **Ends**: the end of a path is projected from the member of its group
+///    farthest out along the path (not from the group's mean, which the
+///    thinning pulls inwards by up to half a spacing); it keeps degree 1.
 ///
 /// Returns the new points (inexact constructions; [`denoise`] says where
 /// each came from) and the edges on them. Duplicates are merged first (the
 /// first occurrence stands for all).
+///
+/// # Complexity
+/// As [`denoise`] and [`curve`], plus `O(n)` for the smoothing (sliding
+/// window moments; `O(n · k)` at worst).
 ///
 /// # Errors
 /// As [`curve_points`].
@@ -810,6 +845,8 @@ pub const TAUBIN: (f64, f64) = (0.5, -0.53);
 ///     .collect();
 /// let (q, e) = lune_reconstruct::curve::curve_noisy(&pts)?;
 /// assert_eq!(e.len(), q.len()); // one closed polygon
+/// // The smoothing takes the points close to the unit circle.
+/// assert!(q.iter().all(|p| (p.x.hypot(p.y) - 1.0).abs() < 0.01));
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn curve_noisy(points: &[Point]) -> Result<(Vec<Point>, Vec<Edge>), CurveError> {
@@ -818,34 +855,48 @@ pub fn curve_noisy(points: &[Point]) -> Result<(Vec<Point>, Vec<Edge>), CurveErr
     }
     let t = triangulate(points, Algorithm::DivideAndConquer)
         .map_err(|e| CurveError::Triangulation(e.to_string()))?;
-    let d = denoise(&t);
+    let (d, group) = denoise_groups(&t);
     let edges = curve_points(&d.points)?;
-    // `curve`'s output has maximum degree 2.
-    let mut adj = Deg2 {
-        nb: vec![[0; 2]; d.points.len()],
-        len: vec![0; d.points.len()],
-    };
+    let n = d.points.len();
+    let input = t.points();
+    // Each path end's one neighbour (degree counted up to 2).
+    let mut other = vec![(0u8, 0u32); n];
     for &(a, b) in &edges {
-        adj.push(a, b);
-        adj.push(b, a);
+        other[a] = (other[a].0 + 1, b as u32);
+        other[b] = (other[b].0 + 1, a as u32);
     }
-    let step = |src: &[Point], w: f64| -> Vec<Point> {
-        src.iter()
-            .enumerate()
-            .map(|(i, &p)| match *adj.of(i) {
-                [a, b]
-                    if orient2d(src[a as usize], p, src[b as usize]) != Orientation::Collinear =>
-                {
-                    let (a, b) = (src[a as usize], src[b as usize]);
-                    Point::new(
-                        p.x + w * (0.5 * (a.x + b.x) - p.x),
-                        p.y + w * (0.5 * (a.y + b.y) - p.y),
-                    )
-                }
-                _ => p,
-            })
-            .collect()
-    };
-    let out = step(&step(&d.points, TAUBIN.0), TAUBIN.1);
+    // One pass over the input: group sums (in input order) and, for a path
+    // end, the group member farthest out along the path.
+    let mut sum = vec![(0.0f64, 0.0f64, 0u32); n];
+    let mut pos = d.points.clone();
+    let mut reach = vec![f64::NEG_INFINITY; n];
+    for (q, &g) in group.iter().enumerate() {
+        let Some(s) = sum.get_mut(g as usize) else {
+            continue; // a duplicate
+        };
+        let p = input[q];
+        s.0 += p.x;
+        s.1 += p.y;
+        s.2 += 1;
+        let g = g as usize;
+        if other[g].0 == 1 {
+            let (e, o) = (d.points[g], d.points[other[g].1 as usize]);
+            let along = (p.x - o.x) * (e.x - o.x) + (p.y - o.y) * (e.y - o.y);
+            if along > reach[g] {
+                reach[g] = along;
+                pos[g] = p;
+            }
+        }
+    }
+    let data: Vec<Point> = sum
+        .iter()
+        .zip(&d.points)
+        .map(|(s, &p)| match s.2 {
+            0 => p,
+            1 => Point::new(s.0, s.1),
+            c => Point::new(s.0 / f64::from(c), s.1 / f64::from(c)),
+        })
+        .collect();
+    let out = crate::smooth::smooth_along(&data, &pos, &d.points, &edges);
     Ok((out, edges))
 }

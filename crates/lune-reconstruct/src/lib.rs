@@ -14,6 +14,7 @@ pub mod experiment;
 pub mod metrics;
 pub mod ply;
 pub mod sample;
+mod smooth;
 
 pub use cr::{cr, cr_points, CrError, CrOutput, DeletedEdge, HullPolicy};
 pub use crwn::{crwn, crwn_filter, CrwnError, CrwnOutput, CrwnParams, Filtered, PruneCircle};

@@ -252,19 +252,14 @@ fn curve_noisy_degenerate_input() {
     assert_eq!(curve_noisy(&one), Ok((one.clone(), vec![])));
     let two = pts(&[[0.0, 0.0], [1.0, 0.0]]);
     assert_eq!(curve_noisy(&two), Ok((two.clone(), vec![(0, 1)])));
-    // Three points: too few for a fit; the smoothing pulls the middle one
-    // toward the chord (0.1 -> 0.05, then inflated back to 0.0765), the ends stay.
+    // Three points: too few for a fit, and a chain of fewer than 5 points is
+    // not smoothed: the points stay.
     let three = pts(&[[0.0, 0.0], [1.0, 0.1], [2.0, 0.0]]);
     let (p, e) = curve_noisy(&three).unwrap();
     assert_eq!(e, vec![(0, 1), (1, 2)]);
-    assert_eq!((p[0], p[2]), (three[0], three[2]));
-    assert!(
-        p[1].x == 1.0 && p[1].y > 0.07 && p[1].y < 0.08,
-        "{:?}",
-        p[1]
-    );
-    // Collinear: every neighbourhood is exactly collinear, so neither the
-    // projection nor the smoothing moves a point; the output is the sorted path.
+    assert_eq!(p, three);
+    // Collinear: every neighbourhood and every smoothing window is exactly
+    // collinear, so no point moves; the output is the sorted path.
     let line = pts(&[
         [3.0, 0.0],
         [0.0, 0.0],
@@ -281,6 +276,111 @@ fn curve_noisy_degenerate_input() {
     let (p, e) = curve_noisy(&dup).unwrap();
     assert_eq!(p, pts(&[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]]));
     assert_eq!(e, vec![(0, 1), (1, 2)]);
+}
+
+/// Hausdorff distance / bbox diagonal of the polyline `(p, e)` to the true
+/// curve of `s`.
+fn hausdorff_to_truth(s: &lune_reconstruct::Sample, p: &[Point], e: &[(usize, usize)]) -> f64 {
+    let (cp, ce) = lune_reconstruct::metrics::curve_polyline(&s.curve);
+    lune_reconstruct::metrics::distances(p, e, &cp, &ce)
+        .unwrap()
+        .hausdorff
+}
+
+#[test]
+fn smoothing_along_the_curve_lowers_the_error_on_noisy_circles_and_arcs() {
+    // Normal noise 0.1 lfs at eps 0.2 (the sweep's D = 0.1): the circle fits
+    // along each component must lower the Hausdorff distance to the true
+    // curve below that of the denoised points joined by the same edges (the
+    // output without the smoothing, ratio 1). Measured ratios over these 10
+    // instances: 0.48-1.002, mean 0.71 (the circle with seed 1 is a tie).
+    let mut ratios = Vec::new();
+    for name in ["circle", "arc"] {
+        for seed in 0..5 {
+            let s = noisy(name, 0.2, 0.1, 1, NoiseKind::Normal, seed);
+            let (p, e) = curve_noisy(&s.points).unwrap();
+            let t = triangulate(&s.points, Algorithm::DivideAndConquer).unwrap();
+            let d = denoise(&t);
+            assert_eq!(e, curve_points(&d.points).unwrap());
+            let (after, before) = (
+                hausdorff_to_truth(&s, &p, &e),
+                hausdorff_to_truth(&s, &d.points, &e),
+            );
+            assert!(
+                after < 1.05 * before,
+                "{name} seed {seed}: {after} vs {before}"
+            );
+            ratios.push(after / before);
+        }
+    }
+    let mean = ratios.iter().sum::<f64>() / ratios.len() as f64;
+    assert!(mean < 0.8, "mean ratio {mean}: {ratios:?}");
+}
+
+#[test]
+fn smoothing_keeps_path_ends_at_degree_one_and_reaches_the_true_ends() {
+    // The arc at D = 0.1: one path, two ends of degree 1, and each true end
+    // of the arc within 3% of the diagonal of an output end (the thinning
+    // pulls a merged end inwards; the end is projected from its outermost
+    // group member).
+    for seed in 0..5 {
+        let s = noisy("arc", 0.2, 0.1, 1, NoiseKind::Normal, seed);
+        let (p, e) = curve_noisy(&s.points).unwrap();
+        let d = degrees(p.len(), &e);
+        assert_eq!(d.iter().filter(|&&x| x == 1).count(), 2, "seed {seed}");
+        assert_eq!(e.len(), p.len() - 1, "seed {seed}: not one path");
+        let (cp, _) = lune_reconstruct::metrics::curve_polyline(&s.curve);
+        let diag = {
+            let (mut lo, mut hi) = ((f64::MAX, f64::MAX), (f64::MIN, f64::MIN));
+            for q in &cp {
+                lo = (lo.0.min(q.x), lo.1.min(q.y));
+                hi = (hi.0.max(q.x), hi.1.max(q.y));
+            }
+            (hi.0 - lo.0).hypot(hi.1 - lo.1)
+        };
+        let ends: Vec<Point> = (0..p.len()).filter(|&i| d[i] == 1).map(|i| p[i]).collect();
+        for t in [cp[0], cp[cp.len() - 1]] {
+            let gap = ends
+                .iter()
+                .map(|q| (q.x - t.x).hypot(q.y - t.y))
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                gap < 0.03 * diag,
+                "seed {seed}: true end {t:?} is {gap} from the output"
+            );
+        }
+    }
+}
+
+#[test]
+fn exactly_collinear_stretches_do_not_move_under_the_smoothing() {
+    // A "D": 21 points exactly on the x axis (x = 0..20, y = 0) closed by a
+    // noisy half circle of radius 10 above it. The windows that lie on the
+    // straight side are exactly collinear, so their centre points keep their
+    // denoised positions, which are on the axis.
+    let mut v: Vec<[f64; 2]> = (0..=20).map(|i| [f64::from(i), 0.0]).collect();
+    for i in 1..30 {
+        let a = f64::from(i) * std::f64::consts::PI / 30.0;
+        let r = 10.0 + 0.3 * f64::from(i % 3) - 0.3;
+        v.push([10.0 + r * a.cos(), r * a.sin()]);
+    }
+    let p = pts(&v);
+    let (q, e) = curve_noisy(&p).unwrap();
+    assert_eq!(e.len(), q.len(), "one closed curve");
+    let t = triangulate(&p, Algorithm::DivideAndConquer).unwrap();
+    let d = denoise(&t);
+    let mut still = 0;
+    for (k, &src) in d.source.iter().enumerate() {
+        // Points 9..=11 of the axis: every window of half-width at most
+        // MAX_HALF_WINDOW = 8 around them (or around a neighbour, when one
+        // fit serves two or four points) lies on the axis.
+        if (9..=11).contains(&src) {
+            assert_eq!(q[k], d.points[k], "axis point {src} moved");
+            assert_eq!(q[k].y, 0.0);
+            still += 1;
+        }
+    }
+    assert_eq!(still, 3);
 }
 
 // ---- exact oracle -------------------------------------------------------
