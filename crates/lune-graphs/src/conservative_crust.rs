@@ -226,6 +226,9 @@ fn centre_error(a: Point, b: Point, c: Point, w: Point) -> Option<f64> {
     let (bx, by, cx, cy) = (b.x - a.x, b.y - a.y, c.x - a.x, c.y - a.y);
     let (l, r) = (bx * cy, by * cx);
     let det = 2.0 * (l - r);
+    // No underflow: in the triangulation's domain (multiples of 2⁻¹⁷⁹,
+    // |x| < 2¹⁶³) every nonzero product of up to three differences is at
+    // least 2⁻⁵³⁷ and at most 2⁴⁹², normal.
     let l2 = key(a, b).max(key(b, c)).max(key(c, a)) * (1.0 + 8.0 * U);
     let dlo = det.abs() - 16.0 * U * (l.abs() + r.abs());
     let dd = dlo - 20.0 * U * l2;
@@ -276,24 +279,27 @@ mod tests {
         };
         let (mut bounded, mut refused) = (0, 0);
         for i in 0..3000i32 {
-            let (off, size) = match i % 4 {
+            let (off, size) = match i % 5 {
                 0 => (0.0, 1.0),
                 1 => (2f64.powi(20 + (i % 30)), 1.0),
                 2 => (0.5, 2f64.powi(-(i % 40))),
-                _ => (-3.0, 1.0),
+                3 => (-3.0, 1.0),
+                // The bottom of the domain: small multiples of 2^-179.
+                _ => (0.0, 2f64.powi(-173 + (i % 8) * 16)),
             };
-            let a = Point::new(off + size * unit(), off + size * unit());
-            let b = Point::new(off + size * unit(), off + size * unit());
-            let c = if i % 4 == 3 {
+            let grid = |x: f64| if i % 5 == 4 { (x * 64.0).round() } else { x };
+            let a = Point::new(off + size * grid(unit()), off + size * grid(unit()));
+            let b = Point::new(off + size * grid(unit()), off + size * grid(unit()));
+            let c = if i % 5 == 3 {
                 // Nearly on the line ab: 2^-k of |ab| off it.
                 let t = unit();
-                let h = 2f64.powi(-(i % 50));
+                let h = 2f64.powi(-((i / 5) % 60));
                 Point::new(
                     a.x + t * (b.x - a.x) - h * (b.y - a.y),
                     a.y + t * (b.y - a.y) + h * (b.x - a.x),
                 )
             } else {
-                Point::new(off + size * unit(), off + size * unit())
+                Point::new(off + size * grid(unit()), off + size * grid(unit()))
             };
             let Ok(t) = triangulate(&[a, b, c], Algorithm::DivideAndConquer) else {
                 continue;
@@ -316,7 +322,7 @@ mod tests {
                 "bound {e} too small for {p:?} {q:?} {r:?}"
             );
         }
-        assert!(bounded > 2500, "{bounded} bounded");
+        assert!(bounded > 2000, "{bounded} bounded");
         assert!(refused > 0, "the flattest triangles are refused");
     }
 
