@@ -115,7 +115,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let (r, wt, wc) = timed(|| curve_noisy(&noisy.points));
     let (q, e) = r?;
     // The whole call less the triangulation timed above (same points): the
-    // issue's "after the triangulation" figure, Taubin smoothing included.
+    // issue's "after the triangulation" figure, its smoothing included.
     println!(
         "curve_noisy whole (with its triangulation) {wt:.3}s [{wc:.2}], less the delaunay {:.3}s [{:.2}] (ratio {:.2} [{:.2}]): \
          {} points, {} edges, checksum {:016x}",

@@ -1,7 +1,9 @@
 //! lune's own curve reconstruction: the conservative crust with three local,
 //! exact repairs (degree cap, long-edge cut, end matching), and a noisy
 //! variant that first denoises the sample (moving-least-squares projection
-//! over EMST neighbourhoods, then thinning; [`denoise`]).
+//! over EMST neighbourhoods, then thinning; [`denoise`]), reconstructs, and
+//! then smooths the points along each reconstructed component (circle fits
+//! over windows along it; [`curve_noisy`]).
 //!
 //! # Method
 //! 1. **Base**: the conservative crust ([`lune_graphs::conservative_crust`],
@@ -65,7 +67,10 @@
 //! P. Kumar, "A simple provable algorithm for curve reconstruction", SODA
 //! 1999 (half-neighbours). I.-K. Lee, "Curve reconstruction from
 //! unorganized points", Computer Aided Geometric Design 17(2):161–177,
-//! 2000 (moving least squares over EMST neighbourhoods).
+//! 2000 (moving least squares over EMST neighbourhoods). G. Taubin,
+//! "Estimation of planar curves, surfaces and nonplanar space curves defined
+//! by implicit equations", IEEE PAMI 13(11):1115–1138, 1991 (the circle fit
+//! of the smoothing).
 
 use core::cmp::Ordering;
 

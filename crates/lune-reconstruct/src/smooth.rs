@@ -46,9 +46,9 @@
 //! G. Taubin, "Estimation of planar curves, surfaces and nonplanar space
 //! curves defined by implicit equations", IEEE PAMI 13(11):1115–1138, 1991.
 //! V. Pratt, "Direct least-squares fitting of algebraic surfaces", SIGGRAPH
-//! 1987 (the normalisation and the geometric distance). N. Chernov, *Circular
-//! and Linear Regression*, CRC 2010 (Newton's method on the characteristic
-//! polynomial). I.-K. Lee, CAGD 17(2):161–177, 2000 (curve smoothing after
+//! 1987 (the normalisation). N. Chernov, *Circular and Linear Regression*,
+//! CRC 2010 (Newton's method on the characteristic polynomial, geometric
+//! distances from algebraic parameters). I.-K. Lee, CAGD 17(2):161–177, 2000 (curve smoothing after
 //! ordering).
 //!
 //! # Complexity
@@ -58,8 +58,9 @@
 //! `O(n)` for the projections; the cross-validation is
 //! `O(CV_POSITIONS · k²)` per chain with `k <= MAX_HALF_WINDOW`. `O(n)`
 //! overall, `O(n · k)` in the worst case of many short chains. At 10⁶ noisy
-//! points (394,297 kept) the step costs about 35 ms, the Taubin pair it
-//! replaced 9 ms (`curve_timing`).
+//! points (394,297 kept, one component, `k = 4`) the step costs about 40 ms
+//! and `curve_noisy`'s pass over the groups 4–5 ms; the Taubin pair it
+//! replaced cost 9 ms (`curve_timing`, temporary timers).
 //!
 //! # Exactness
 //! The output points are inexact `f64` constructions. The only decision,
