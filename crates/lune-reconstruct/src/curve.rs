@@ -490,7 +490,8 @@ fn neighbourhood(
 /// the points `nb` (Lee 2000): weighted principal line through `nb`
 /// (Gaussian weights `exp(-d^2/H^2)`, `H` = distance to the farthest of
 /// `nb`), then `y = a + b x + c x^2` fitted in the frame of that line with
-/// its origin at the foot of `p`; `p` moves to `(0, a)`. Returns the new
+/// its origin at the foot of `p`, in units of `H` (dimensionless, so the
+/// result does not depend on the input's scale); `p` moves to `(0, a)`. Returns the new
 /// point and the weighted RMS residual of the quadratic fit.
 fn project(pts: &[Point], p: usize, nb: &[u32], w: &mut Vec<(f64, f64, f64)>) -> (Point, f64) {
     let o = pts[p];
@@ -521,12 +522,17 @@ fn project(pts: &[Point], p: usize, nb: &[u32], w: &mut Vec<(f64, f64, f64)>) ->
     // Foot of p on the line: origin of the local frame (tangent t, normal n).
     let s0 = -mx * cs - my * sn;
     let (fx, fy) = (mx + s0 * cs, my + s0 * sn);
-    // Weighted least squares y = a + b x + c x^2 (normal equations).
+    // Weighted least squares y = a + b x + c x^2 (normal equations), in
+    // units of the region's radius `H`, so that the system is dimensionless
+    // and `solve3`'s relative pivot test does not depend on the scale of the
+    // input (in input units its entries are lengths to the powers 0..4).
+    let hr = h2.sqrt();
+    let ih = 1.0 / hr;
     let mut m = [[0.0f64; 4]; 3];
     for &(wi, x, y) in w {
         let (dx, dy) = (x - fx, y - fy);
-        let u = dx * cs + dy * sn;
-        let v = -dx * sn + dy * cs;
+        let u = (dx * cs + dy * sn) * ih;
+        let v = (-dx * sn + dy * cs) * ih;
         let basis = [1.0, u, u * u];
         for r in 0..3 {
             for c in 0..3 {
@@ -541,15 +547,15 @@ fn project(pts: &[Point], p: usize, nb: &[u32], w: &mut Vec<(f64, f64, f64)>) ->
     let mut res = 0.0;
     for &(wi, x, y) in w {
         let (dx, dy) = (x - fx, y - fy);
-        let u = dx * cs + dy * sn;
-        let v = -dx * sn + dy * cs;
+        let u = (dx * cs + dy * sn) * ih;
+        let v = (-dx * sn + dy * cs) * ih;
         let e = v - (coef[0] + coef[1] * u + coef[2] * u * u);
         res += wi * e * e;
     }
-    let a = coef[0];
+    let a = coef[0] * hr;
     let np = Point::new(o.x + fx - a * sn, o.y + fy + a * cs);
     if np.x.is_finite() && np.y.is_finite() {
-        (np, (res / sw).sqrt())
+        (np, (res / sw).sqrt() * hr)
     } else {
         (o, 0.0)
     }

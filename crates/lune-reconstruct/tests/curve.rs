@@ -383,6 +383,28 @@ fn exactly_collinear_stretches_do_not_move_under_the_smoothing() {
     assert_eq!(still, 3);
 }
 
+#[test]
+fn curve_noisy_commutes_with_power_of_two_scaling() {
+    // No absolute tolerance anywhere: scaling the input by 2^40 or 2^-40
+    // (exact in f64) scales every output point exactly and keeps the edges.
+    for (name, per, kind) in [("blob", 1, NoiseKind::Normal), ("arc", 3, NoiseKind::Disk)] {
+        let s = noisy(name, 0.2, 0.1, per, kind, 3);
+        let (p, e) = curve_noisy(&s.points).unwrap();
+        for f in [2f64.powi(40), 2f64.powi(-40)] {
+            let scaled: Vec<Point> = s
+                .points
+                .iter()
+                .map(|q| Point::new(q.x * f, q.y * f))
+                .collect();
+            let (ps, es) = curve_noisy(&scaled).unwrap();
+            assert_eq!(es, e, "{name} x{f}");
+            for (a, b) in ps.iter().zip(&p) {
+                assert_eq!((a.x, a.y), (b.x * f, b.y * f), "{name} x{f}");
+            }
+        }
+    }
+}
+
 // ---- exact oracle -------------------------------------------------------
 
 fn q(x: f64) -> BigRational {
