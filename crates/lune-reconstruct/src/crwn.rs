@@ -47,11 +47,18 @@
 //! points in a static 2-d tree with a count of remaining points per subtree:
 //! "inside the circle" is a range search, "nearest remaining" a pruned
 //! nearest-neighbour search, both O(log n + output) expected, so the walk is
-//! O(n log n). A circle holding `k` points costs
-//! O(k² log k) for its sorted pairs, so the walk is O(n) expected for
-//! `r = rho/2` under the noise model (bounded `k`), and O(n²) in the worst
-//! case (a radius override covering everything). [`crwn_naive`] is the
-//! quadratic reference with the same decisions, used by the tests.
+//! O(n log n). A circle holding `k` points costs one O(k²) pass over its
+//! pairs that keeps the 32 with the largest `f64` length keys; their exact
+//! order gives the answer whenever the certificate holds (every pair left
+//! out is exactly shorter than the chosen one), otherwise the definition's
+//! O(k² log k) exact sort of every pair runs. So the walk is O(n) expected
+//! for `r = rho/2` under the noise model (bounded `k`), and about O(n²) when
+//! the circles hold Θ(n) points: a radius override covering everything, or
+//! a clean dense sample, where `rho` is a feature size (a clean `blob`:
+//! 0.06 s at 2·10⁴ points, 1.0 s at 10⁵, 82 s at 10⁶; the exact sort of
+//! every pair took 0.83 s at 2·10⁴). [`crwn_naive`] is the quadratic
+//! reference (always the exact sort) with the same decisions, used by the
+//! tests.
 
 use core::cmp::Ordering;
 use core::fmt;
@@ -342,30 +349,19 @@ fn walk(points: &[Point], params: &CrwnParams, naive: bool) -> Result<Filtered, 
                 choice = Choice::Single;
             }
         } else {
-            let mut pairs: Vec<(usize, usize)> =
-                Vec::with_capacity(inside.len() * (inside.len() - 1) / 2);
-            for (k, &a) in inside.iter().enumerate() {
-                for &b in &inside[k + 1..] {
-                    pairs.push((a, b));
-                }
-            }
-            pairs.sort_by(|&(a, b), &(x, y)| {
-                compare_lengths(points[x], points[y], points[a], points[b])
-                    .then_with(|| (a, b).cmp(&(x, y)))
-            });
-            for &(a, b) in &pairs {
-                let m = Point::new(
-                    0.5 * (points[a].x + points[b].x),
-                    0.5 * (points[a].y + points[b].y),
-                );
-                if prev.is_some_and(|pc| inside_of(pc, m)) {
-                    rejected += 1;
-                    continue;
-                }
+            let valid = |m: Point| !prev.is_some_and(|pc| inside_of(pc, m));
+            let found = if naive {
+                None
+            } else {
+                first_valid_among_longest(points, &inside, &valid, LONGEST)
+            };
+            let (chosen, skipped) =
+                found.unwrap_or_else(|| first_valid_pair(points, &inside, &valid));
+            rejected = skipped;
+            if let Some((a, b)) = chosen {
                 pair = Some((a, b));
-                filtered = Some(m);
+                filtered = Some(midpoint(points[a], points[b]));
                 choice = Choice::Pair;
-                break;
             }
             if pair.is_none() && params.no_valid_pair == NoValidPair::Seed {
                 filtered = Some(c);
@@ -398,6 +394,112 @@ fn walk(points: &[Point], params: &CrwnParams, naive: bool) -> Result<Filtered, 
         circles,
         points: out,
     })
+}
+
+/// The midpoint `p*` of a pair (an inexact construction).
+fn midpoint(a: Point, b: Point) -> Point {
+    Point::new(0.5 * (a.x + b.x), 0.5 * (a.y + b.y))
+}
+
+/// Step 4 by definition: every pair of `inside` (sorted input indices), in
+/// the candidate order (exact length, longest first; equal lengths: smaller
+/// `(a, b)` first), and the first whose midpoint is `valid`; with the number
+/// of pairs rejected before it (all of them when none is valid).
+/// O(k² log k) exact comparisons for `k` points.
+fn first_valid_pair(
+    points: &[Point],
+    inside: &[usize],
+    valid: &impl Fn(Point) -> bool,
+) -> (Option<(usize, usize)>, usize) {
+    let mut pairs: Vec<(usize, usize)> = Vec::with_capacity(inside.len() * (inside.len() - 1) / 2);
+    for (k, &a) in inside.iter().enumerate() {
+        for &b in &inside[k + 1..] {
+            pairs.push((a, b));
+        }
+    }
+    pairs.sort_by(|&p, &q| candidate_order(points, p, q));
+    let first = pairs
+        .iter()
+        .position(|&(a, b)| valid(midpoint(points[a], points[b])));
+    match first {
+        Some(i) => (Some(pairs[i]), i),
+        None => (None, pairs.len()),
+    }
+}
+
+/// The candidate order of step 4: longer first (exact), then smaller `(a, b)`.
+fn candidate_order(points: &[Point], (a, b): (usize, usize), (x, y): (usize, usize)) -> Ordering {
+    compare_lengths(points[x], points[y], points[a], points[b]).then_with(|| (a, b).cmp(&(x, y)))
+}
+
+/// Pairs kept by [`first_valid_among_longest`].
+const LONGEST: usize = 32;
+
+/// `fl(|ab|²)`: within `4u` of the exact value (`u = 2⁻⁵³`) plus, near
+/// underflow, `2⁻¹⁰⁷⁴` per rounding.
+#[inline]
+fn key(a: Point, b: Point) -> f64 {
+    let (dx, dy) = (b.x - a.x, b.y - a.y);
+    dx * dx + dy * dy
+}
+
+/// `true` only if the segment with key `k0` is EXACTLY shorter than the one
+/// with key `k1`: margins of `6u` per key plus `2⁻¹⁰⁷⁰`, above the `4u` bound
+/// and the roundings of the test.
+#[inline]
+fn surely_shorter(k0: f64, k1: f64) -> bool {
+    let err = |k: f64| 3.0 * f64::EPSILON * k + f64::from_bits(16);
+    k1 - k0 > err(k0) + err(k1)
+}
+
+/// [`first_valid_pair`]'s answer from the `capacity` pairs with the largest
+/// float keys ([`LONGEST`] in the walk), in one O(k²) pass with no exact comparison outside them, or
+/// `None` when they cannot certify it (then the caller runs the definition).
+///
+/// The kept pairs are put in the exact candidate order and scanned for the
+/// first valid one, `v`. Every pair left out has a key at most `m`, the
+/// largest key left out; if `m` is [`surely_shorter`] than `v`'s key, every
+/// such pair is exactly shorter than `v`, so the pairs before `v` in the
+/// candidate order are all kept ones, and `v` (with the same rejected
+/// count) is the definition's answer. On a clean dense sample the circle
+/// holds many points but the longest pair is almost always valid (the seed
+/// lies at the previous circle and the points behind it are gone), which is
+/// where the definition's `k² log k` sort hurt.
+fn first_valid_among_longest(
+    points: &[Point],
+    inside: &[usize],
+    valid: &impl Fn(Point) -> bool,
+    capacity: usize,
+) -> Option<(Option<(usize, usize)>, usize)> {
+    use std::collections::BinaryHeap;
+    // A min-heap (by key bits: keys are ≥ +0, so their bits order like them).
+    let mut kept: BinaryHeap<core::cmp::Reverse<(u64, usize, usize)>> =
+        BinaryHeap::with_capacity(capacity + 1);
+    let mut left_out = f64::NEG_INFINITY;
+    for (i, &a) in inside.iter().enumerate() {
+        let pa = points[a];
+        for &b in &inside[i + 1..] {
+            let k = key(pa, points[b]);
+            if kept.len() == capacity.max(1) {
+                let smallest = kept.peek().map_or(0, |r| r.0 .0);
+                if k.to_bits() <= smallest {
+                    left_out = left_out.max(k);
+                    continue;
+                }
+                let out = kept.pop().map_or(0, |r| r.0 .0);
+                left_out = left_out.max(f64::from_bits(out));
+            }
+            kept.push(core::cmp::Reverse((k.to_bits(), a, b)));
+        }
+    }
+    let mut pairs: Vec<(u64, usize, usize)> = kept.into_iter().map(|r| r.0).collect();
+    pairs.sort_by(|&(_, a, b), &(_, x, y)| candidate_order(points, (a, b), (x, y)));
+    let i = pairs
+        .iter()
+        .position(|&(_, a, b)| valid(midpoint(points[a], points[b])))?;
+    let (k, a, b) = pairs[i];
+    (left_out == f64::NEG_INFINITY || surely_shorter(left_out, f64::from_bits(k)))
+        .then_some((Some((a, b)), i))
 }
 
 /// The remaining points of the walk.
@@ -749,6 +851,68 @@ mod tests {
                 }
             }
         }
+    }
+
+    proptest! {
+        /// The one-pass selection among the longest pairs agrees with the
+        /// definition (every pair, exactly sorted) whenever it answers, on
+        /// grid points (many exactly equal lengths, at the cut too) and
+        /// arbitrary validity rules; and it answers when the longest pair is
+        /// valid and unique.
+        #[test]
+        fn longest_pairs_selection_matches_the_definition(
+            cells in prop::collection::btree_set((0i32..12, 0i32..12), 2..70),
+            rule in 0u8..4,
+            cut in -2.0f64..14.0,
+        ) {
+            let points: Vec<Point> =
+                cells.iter().map(|&(x, y)| Point::new(f64::from(x), f64::from(y))).collect();
+            let inside: Vec<usize> = (0..points.len()).collect();
+            let valid = |m: Point| match rule {
+                0 => true,
+                1 => m.x > cut,
+                2 => m.x + m.y > cut,
+                _ => (m.x * 2.0) as i64 % 3 != 0,
+            };
+            let want = first_valid_pair(&points, &inside, &valid);
+            for capacity in [1, 2, 3, 5, 8, LONGEST] {
+                if let Some(got) = first_valid_among_longest(&points, &inside, &valid, capacity) {
+                    prop_assert_eq!(got, want, "capacity {}", capacity);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn longest_pairs_selection_with_ties_at_the_cut() {
+        // 61 points on a line: d + 1 pairs of length 60 - d. The 32 longest
+        // keys cut through the eight pairs of length 53 (the cut keeps
+        // (2, 55) to (5, 58)); the first valid pair in the candidate order is
+        // (0, 53), which the cut drops: the selection must defer to the
+        // definition, not answer with a kept pair.
+        let points: Vec<Point> = (0..61).map(|i| Point::new(f64::from(i), 0.0)).collect();
+        let inside: Vec<usize> = (0..points.len()).collect();
+        let valid = |m: Point| m.x < 27.0;
+        let want = first_valid_pair(&points, &inside, &valid);
+        assert_eq!(want.0, Some((0, 53)));
+        if let Some(got) = first_valid_among_longest(&points, &inside, &valid, LONGEST) {
+            assert_eq!(got, want);
+        }
+    }
+
+    #[test]
+    fn longest_pairs_selection_answers_on_a_dense_arc() {
+        // 2000 points on a quarter arc: the longest pair is valid and unique.
+        let points: Vec<Point> = (0..2000)
+            .map(|i| {
+                let t = f64::from(i) / 2000.0 * 1.5;
+                Point::new(t.cos(), t.sin())
+            })
+            .collect();
+        let inside: Vec<usize> = (0..points.len()).collect();
+        let valid = |m: Point| m.y > 0.3;
+        let got = first_valid_among_longest(&points, &inside, &valid, LONGEST);
+        assert_eq!(got, Some(first_valid_pair(&points, &inside, &valid)));
     }
 
     #[test]

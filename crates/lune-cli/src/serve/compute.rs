@@ -23,10 +23,11 @@ use super::api::{
 };
 
 /// The largest point set CRWN runs on in a request: lune-reconstruct's filter
-/// took 3 s on 20 000 points and 100 s on 10^5 (a clean `blob` preset, release
-/// build), which would stall the page; above it the layer is reported in
-/// `errors`.
-pub(crate) const MAX_CRWN_POINTS: usize = 20_000;
+/// takes 0.06 s on 20 000 points and 1.0 s on 10^5 (a clean `blob` sample,
+/// release build; its prune circles hold Θ(n) points on clean dense samples,
+/// so the cost grows about quadratically: 82 s at 10^6), which would stall the
+/// page above this; above it the layer is reported in `errors`.
+pub(crate) const MAX_CRWN_POINTS: usize = 100_000;
 
 /// `GET /api/info`: limits, layer names, presets.
 pub(crate) fn info() -> Value {
@@ -307,7 +308,7 @@ fn layer_out(
             if points.len() > MAX_CRWN_POINTS {
                 return Err(format!(
                     "skipped: {} points; CRWN runs on at most {MAX_CRWN_POINTS} here \
-                     (its filter takes minutes on 10^5 points)",
+                     (its filter grows about quadratically on clean dense samples)",
                     points.len()
                 ));
             }
