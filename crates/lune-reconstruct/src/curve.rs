@@ -344,7 +344,8 @@ pub fn curve(t: &Triangulation) -> Vec<Edge> {
         })
         .collect();
     out.sort_unstable();
-    out
+    // 5. Isolated samples (sharp tips) routed through the edge they face.
+    crate::tips::insert_isolated(t, out)
 }
 
 /// [`curve`] of raw points (triangulated with lune's default algorithm).

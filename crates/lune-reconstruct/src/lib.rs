@@ -15,6 +15,7 @@ pub mod metrics;
 pub mod ply;
 pub mod sample;
 mod smooth;
+mod tips;
 
 pub use cr::{cr, cr_points, CrError, CrOutput, DeletedEdge, HullPolicy};
 pub use crwn::{crwn, crwn_filter, CrwnError, CrwnOutput, CrwnParams, Filtered, PruneCircle};

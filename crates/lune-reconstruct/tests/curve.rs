@@ -127,6 +127,31 @@ fn right_angle_corners_of_the_square_and_zigzag_are_joined() {
 }
 
 #[test]
+fn the_star_tips_are_routed_through() {
+    // At a 36-degree tip the conservative crust drops both true edges and
+    // keeps the short cut between the tip's neighbours (or leaves them as
+    // two ends); step 5 puts the isolated tip back. Before the step no star
+    // instance here was exact (five isolated tips each).
+    let p = Shape::named("star").unwrap().prepare();
+    for f in [0.1, 0.2, 0.35, 0.5] {
+        let s = p.piecewise(f * p.shortest_piece(), 0.0, 0).unwrap();
+        let e = curve_points(&s.points).unwrap();
+        assert_eq!(e, normalize(&s.edges), "star spacing {f}, no jitter");
+    }
+    // With the sweep's jitter (0.3 of the spacing): measured 12 of 16.
+    let mut exact = 0;
+    for seed in 0..4 {
+        for f in [0.1, 0.2, 0.35, 0.5] {
+            let s = p.piecewise(f * p.shortest_piece(), 0.3, seed).unwrap();
+            let e = curve_points(&s.points).unwrap();
+            exact += usize::from(e == normalize(&s.edges));
+            assert!(degrees(s.points.len(), &e).iter().all(|&d| d <= 2));
+        }
+    }
+    assert!(exact >= 10, "{exact} of 16 jittered stars exact");
+}
+
+#[test]
 fn the_long_edge_between_two_open_curves_is_cut() {
     // Two dense parallel-free segments whose ends face each other across a
     // gap much longer than the spacing.
@@ -411,9 +436,15 @@ fn q(x: f64) -> BigRational {
     lune_oracle::predicates::to_rational(x)
 }
 
-/// Brute-force reimplementation of steps 2–4 in exact rationals, from the
-/// oracle's conservative crust and the triangulation's Delaunay neighbours.
-fn oracle_curve(p: &[[f64; 2]], voronoi: &[[f64; 2]], dn: &[Vec<usize>]) -> Vec<(usize, usize)> {
+/// Brute-force reimplementation of steps 2–5 in exact rationals, from the
+/// oracle's conservative crust and the triangulation's Delaunay neighbours
+/// `dn` and triangles `tri` round each vertex (pairs of corners).
+fn oracle_curve(
+    p: &[[f64; 2]],
+    voronoi: &[[f64; 2]],
+    dn: &[Vec<usize>],
+    tri: &[Vec<(usize, usize)>],
+) -> Vec<(usize, usize)> {
     let n = p.len();
     let pq: Vec<PointQ> = p.iter().map(|&x| point_q(x)).collect();
     let d2 = |a: usize, b: usize| dist2_q(&pq[a], &pq[b]);
@@ -500,6 +531,53 @@ fn oracle_curve(p: &[[f64; 2]], voronoi: &[[f64; 2]], dn: &[Vec<usize>]) -> Vec<
         .flat_map(|a| adj[a].iter().filter(move |&&b| a < b).map(move |&b| (a, b)))
         .collect();
     out.sort_unstable();
+    // 5. Each isolated vertex, in index order: the output edge it faces
+    // across a Delaunay triangle, or two ends among its Delaunay neighbours,
+    // whichever has the nearer far corner (ties: the edge; then the smaller
+    // pair); the edge is replaced by the two new ones, the ends are bridged.
+    let far = |v: usize, (a, b): (usize, usize)| d2(v, a).max(d2(v, b));
+    for v in 0..n {
+        let deg = |out: &[(usize, usize)], u: usize| {
+            out.iter().filter(|&&(a, b)| a == u || b == u).count()
+        };
+        if deg(&out, v) > 0 {
+            continue;
+        }
+        let by =
+            |e: &(usize, usize), f: &(usize, usize)| far(v, *e).cmp(&far(v, *f)).then(e.cmp(f));
+        let insert = tri[v]
+            .iter()
+            .map(|&(a, b)| (a.min(b), a.max(b)))
+            .filter(|e| out.contains(e))
+            .min_by(by);
+        let ends: Vec<usize> = dn[v]
+            .iter()
+            .copied()
+            .filter(|&u| deg(&out, u) == 1)
+            .collect();
+        let mut pairs = Vec::new();
+        for (i, &a) in ends.iter().enumerate() {
+            for &b in &ends[i + 1..] {
+                let e = (a.min(b), a.max(b));
+                if !out.contains(&e) {
+                    pairs.push(e);
+                }
+            }
+        }
+        let bridge = pairs.into_iter().min_by(by);
+        let use_bridge = bridge.is_some_and(|e| insert.is_none_or(|f| far(v, e) < far(v, f)));
+        let (a, b) = match (use_bridge, bridge, insert) {
+            (true, Some(e), _) => e,
+            (false, _, Some(e)) => {
+                out.retain(|&x| x != e);
+                e
+            }
+            _ => continue,
+        };
+        out.extend([(v.min(a), v.max(a)), (v.min(b), v.max(b))]);
+        out.sort_unstable();
+        out.dedup();
+    }
     out
 }
 
@@ -551,7 +629,14 @@ proptest! {
         let dn: Vec<Vec<usize>> = (0..v.len())
             .map(|i| t.neighbors(VertexId::from_index(i)).map(|w| w.index()).collect())
             .collect();
-        prop_assert_eq!(e, oracle_curve(&v, &voronoi, &dn));
+        let tri: Vec<Vec<(usize, usize)>> = (0..v.len())
+            .map(|i| {
+                t.triangles_around(VertexId::from_index(i))
+                    .map(|(a, b)| (a.index(), b.index()))
+                    .collect()
+            })
+            .collect();
+        prop_assert_eq!(e, oracle_curve(&v, &voronoi, &dn, &tri));
     }
 }
 
