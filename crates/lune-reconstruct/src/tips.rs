@@ -148,9 +148,9 @@ mod tests {
     use super::insert_isolated;
     use lune_delaunay::{triangulate, Algorithm, Point};
 
-    #[test]
-    fn an_isolated_tip_is_routed_through() {
-        // A thin tip at t = (0, 3) over the cut u–v; u, v continue to w, x.
+    /// A thin tip t = 0 at (0, 3) over u = 1, v = 2; u and v continue to
+    /// w = 3 and x = 4.
+    fn tip() -> lune_delaunay::Triangulation {
         let pts = [
             Point::new(0.0, 3.0),
             Point::new(-0.4, 0.0),
@@ -158,23 +158,20 @@ mod tests {
             Point::new(-1.5, -0.5),
             Point::new(1.5, -0.5),
         ];
-        let t = triangulate(&pts, Algorithm::DivideAndConquer).unwrap();
-        let got = insert_isolated(&t, vec![(1, 2), (1, 3), (2, 4)]);
+        triangulate(&pts, Algorithm::DivideAndConquer).unwrap()
+    }
+
+    #[test]
+    fn an_isolated_tip_is_routed_through() {
+        // The cut u–v is an output edge: t is inserted into it.
+        let got = insert_isolated(&tip(), vec![(1, 2), (1, 3), (2, 4)]);
         assert_eq!(got, vec![(0, 1), (0, 2), (1, 3), (2, 4)]);
     }
 
     #[test]
     fn an_isolated_tip_between_two_ends_bridges_them() {
-        // The same tip, but the cut u–v is missing: u and v are ends.
-        let pts = [
-            Point::new(0.0, 3.0),
-            Point::new(-0.4, 0.0),
-            Point::new(0.4, 0.0),
-            Point::new(-1.5, -0.5),
-            Point::new(1.5, -0.5),
-        ];
-        let t = triangulate(&pts, Algorithm::DivideAndConquer).unwrap();
-        let got = insert_isolated(&t, vec![(1, 3), (2, 4)]);
+        // The cut u–v is missing: u and v are ends, t bridges them.
+        let got = insert_isolated(&tip(), vec![(1, 3), (2, 4)]);
         assert_eq!(got, vec![(0, 1), (0, 2), (1, 3), (2, 4)]);
     }
 
