@@ -13,22 +13,9 @@
 use std::path::Path;
 
 use lune_delaunay::Point;
-use lune_reconstruct::experiment::{run_files, run_instance, Algo, Expect};
+use lune_reconstruct::experiment::{median, run_files, run_instance, Algo, Expect};
 use lune_reconstruct::metrics::{curve_polyline, distances, graph_shape};
 use lune_reconstruct::{HullPolicy, Noise, NoiseKind, Shape};
-
-fn median(mut v: Vec<f64>) -> f64 {
-    if v.is_empty() {
-        return f64::NAN;
-    }
-    v.sort_by(f64::total_cmp);
-    let m = v.len() / 2;
-    if v.len() % 2 == 1 {
-        v[m]
-    } else {
-        0.5 * (v[m - 1] + v[m])
-    }
-}
 
 /// `(name, seed, H curve-noisy, H crwn, components)` per instance.
 type Scores = Vec<(String, u64, f64, f64, usize)>;

@@ -522,6 +522,21 @@ pub fn markdown_table(rows: &[Row]) -> String {
     s
 }
 
+/// The median of `v` (mean of the two middle values for an even count;
+/// NaN for none).
+pub fn median(mut v: Vec<f64>) -> f64 {
+    if v.is_empty() {
+        return f64::NAN;
+    }
+    v.sort_by(f64::total_cmp);
+    let m = v.len() / 2;
+    if v.len() % 2 == 1 {
+        v[m]
+    } else {
+        0.5 * (v[m - 1] + v[m])
+    }
+}
+
 /// Markdown table of the distance metrics per noise level (rows with
 /// noise > 0): for every algorithm, the median Hausdorff distance / bbox
 /// diagonal, the median number of output components, and how many
@@ -530,18 +545,6 @@ pub fn markdown_table(rows: &[Row]) -> String {
 pub fn noisy_summary(rows: &[Row], reference: &str) -> String {
     let algos = algos_in(rows);
     let mut s = table_header(&["eps", "noise", "per sample", "instances"], &algos);
-    let median = |mut v: Vec<f64>| -> f64 {
-        if v.is_empty() {
-            return f64::NAN;
-        }
-        v.sort_by(f64::total_cmp);
-        let m = v.len() / 2;
-        if v.len() % 2 == 1 {
-            v[m]
-        } else {
-            0.5 * (v[m - 1] + v[m])
-        }
-    };
     let hd = |r: &Row| r.eval.distances.map_or(f64::INFINITY, |d| d.hausdorff);
     let mut keys: Vec<(f64, f64, usize)> = Vec::new();
     for r in rows.iter().filter(|r| r.noise > 0.0) {
