@@ -39,9 +39,13 @@ KINDS (conventions are exact, no tolerance)
                     curve reconstruction graphs (Amenta-Bern-Eppstein; Dey-Kumar; Dey-Mehlhorn-Ramos)
   cr                the thesis's CR: RNG edges, delete pq iff max(d_p, d_q) < |pq| (--hull)
   crwn              the thesis's CRWN (noise filter) then CR (--hull, --radius); new points
-  curve, curve-noisy
-                    lune's recommended reconstruction of a clean / noisy sample (now: cr and
-                    crwn with their defaults; the names stay if the method changes)
+  curve             lune's reconstruction of a clean sample: conservative crust, degree cap,
+                    long-edge cut, end matching and corner pairs, isolated tips put back
+  curve-noisy       lune's reconstruction of a noisy sample: denoise (MLS projection and
+                    thinning), curve, circle fits along each component, one four-point
+                    midpoint per edge; new points (about twice as many as kept samples)
+                    (the names stay stable if the methods behind them change; see
+                    docs/reconstruction.md)
 
 EXAMPLES
   lune graph gabriel points.txt

@@ -3,7 +3,8 @@
 //! variant that first denoises the sample (moving-least-squares projection
 //! over EMST neighbourhoods, then thinning; [`denoise`]), reconstructs, and
 //! then smooths the points along each reconstructed component (circle fits
-//! over windows along it; [`curve_noisy`]).
+//! over windows along it) and splits each edge at a four-point midpoint
+//! ([`curve_noisy`]).
 //!
 //! # Method
 //! 1. **Base**: the conservative crust ([`lune_graphs::conservative_crust`],
@@ -833,14 +834,21 @@ pub use crate::smooth::{CV_POSITIONS, MAX_HALF_WINDOW, MIN_HALF_WINDOW};
 /// 4. **Ends**: the end of a path is projected from the member of its group
 ///    farthest out along the path (not from the group's mean, which the
 ///    thinning pulls inwards by up to half a spacing); it keeps degree 1.
+/// 5. **Refinement**: every edge of a smoothed component is split at its
+///    four-point midpoint (Dyn, Levin, Gregory, CAGD 4(4), 1987:
+///    `(9 (p₁ + p₂) − (p₀ + p₃)) / 16`, the quadratic rule on a path's end
+///    edges), which removes the chords' sagitta on sparse samples.
 ///
-/// Returns the new points (inexact constructions; [`denoise`] says where
-/// each came from) and the edges on them. Duplicates are merged first (the
-/// first occurrence stands for all).
+/// Returns the new points and the edges on them: first the `n` smoothed
+/// vertices, in [`denoise`]'s order (it says where each came from), then one
+/// midpoint per split edge, each of degree 2 between that edge's ends (all
+/// inexact constructions). Contracting the midpoints gives [`curve`]'s edges
+/// on [`denoise`]'s points. Duplicates are merged first (the first
+/// occurrence stands for all).
 ///
 /// # Complexity
 /// As [`denoise`] and [`curve`], plus `O(n)` for the smoothing (sliding
-/// window moments; `O(n · k)` at worst).
+/// window moments; `O(n · k)` at worst) and the refinement.
 ///
 /// # Errors
 /// As [`curve_points`].
@@ -909,6 +917,5 @@ pub fn curve_noisy(points: &[Point]) -> Result<(Vec<Point>, Vec<Edge>), CurveErr
             c => Point::new(s.0 / f64::from(c), s.1 / f64::from(c)),
         })
         .collect();
-    let out = crate::smooth::smooth_along(&data, &pos, &d.points, &edges);
-    Ok((out, edges))
+    Ok(crate::smooth::smooth_along(&data, &pos, &d.points, &edges))
 }

@@ -20,6 +20,27 @@ fn pts(v: &[[f64; 2]]) -> Vec<Point> {
     v.iter().map(|&[x, y]| Point::new(x, y)).collect()
 }
 
+/// `curve_noisy`'s edges with its midpoints (the points from index `n` on,
+/// each between two vertices below `n`) contracted: the edges of `curve` on
+/// the denoised points. Panics if a midpoint is not of that form.
+fn coarse(n: usize, e: &[(usize, usize)]) -> Vec<(usize, usize)> {
+    let mut mid: std::collections::BTreeMap<usize, Vec<usize>> = Default::default();
+    let mut out = Vec::new();
+    for &(a, b) in e {
+        assert!(a < n, "edge ({a}, {b}) between two midpoints");
+        if b < n {
+            out.push((a, b));
+        } else {
+            mid.entry(b).or_default().push(a);
+        }
+    }
+    for (m, ends) in mid {
+        assert_eq!(ends.len(), 2, "midpoint {m} has neighbours {ends:?}");
+        out.push((ends[0].min(ends[1]), ends[0].max(ends[1])));
+    }
+    normalize(&out)
+}
+
 fn degrees(n: usize, e: &[(usize, usize)]) -> Vec<usize> {
     let mut d = vec![0; n];
     for &(a, b) in e {
@@ -220,7 +241,14 @@ fn denoise_merges_thesis_style_clusters_and_curve_noisy_closes_the_circle() {
     for seed in 0..3 {
         let s = noisy("circle", 0.2, 0.1, 3, NoiseKind::Disk, seed);
         let (p, e) = curve_noisy(&s.points).unwrap();
-        assert!(p.len() < s.points.len(), "seed {seed}: nothing merged");
+        let t = triangulate(&s.points, Algorithm::DivideAndConquer).unwrap();
+        let n = denoise(&t).points.len();
+        assert!(n < s.points.len(), "seed {seed}: nothing merged");
+        assert_eq!(
+            coarse(n, &e).len() * 2,
+            e.len(),
+            "seed {seed}: every edge split"
+        );
         assert!(radial_rms(&p) < 0.8 * radial_rms(&s.points), "seed {seed}");
         let g = graph_shape(p.len(), &e);
         assert!(
@@ -249,7 +277,7 @@ fn denoise_keeps_a_clean_sample_nearly_in_place() {
         assert!((q.x - p.x).hypot(q.y - p.y) < 0.01, "{i} moved");
     }
     let (_, e) = curve_noisy(&s.points).unwrap();
-    assert_eq!(e, normalize(&s.edges));
+    assert_eq!(coarse(s.points.len(), &e), normalize(&s.edges));
 }
 
 #[test]
@@ -293,9 +321,31 @@ fn curve_noisy_degenerate_input() {
         [4.0, 0.0],
         [5.0, 0.0],
     ]);
+    // The refinement splits each edge at its exact midpoint (the four-point
+    // rule, and the quadratic one at the ends, on evenly spaced collinear
+    // points), appended in path order from the lower-indexed end (x = 0).
     let (p, e) = curve_noisy(&line).unwrap();
-    assert_eq!(p, line);
-    assert_eq!(e, vec![(0, 3), (0, 4), (1, 2), (2, 3), (4, 5)]);
+    assert_eq!(p[..6], line);
+    assert_eq!(
+        p[6..],
+        pts(&[[0.5, 0.0], [1.5, 0.0], [2.5, 0.0], [3.5, 0.0], [4.5, 0.0]])
+    );
+    assert_eq!(
+        e,
+        vec![
+            (0, 8),
+            (0, 9),
+            (1, 6),
+            (2, 6),
+            (2, 7),
+            (3, 7),
+            (3, 8),
+            (4, 9),
+            (4, 10),
+            (5, 10)
+        ]
+    );
+    assert_eq!(coarse(6, &e), vec![(0, 3), (0, 4), (1, 2), (2, 3), (4, 5)]);
     // Duplicates: represented by their first occurrence (merged away).
     let dup = pts(&[[0.0, 0.0], [1.0, 0.0], [0.0, 0.0], [2.0, 0.0], [1.0, 0.0]]);
     let (p, e) = curve_noisy(&dup).unwrap();
@@ -326,9 +376,13 @@ fn smoothing_along_the_curve_lowers_the_error_on_noisy_circles_and_arcs() {
             let (p, e) = curve_noisy(&s.points).unwrap();
             let t = triangulate(&s.points, Algorithm::DivideAndConquer).unwrap();
             let d = denoise(&t);
+            let n = d.points.len();
+            let e = coarse(n, &e);
             assert_eq!(e, curve_points(&d.points).unwrap());
+            // The smoothing alone: the smoothed vertices, without the
+            // refinement's midpoints (tested below).
             let (after, before) = (
-                hausdorff_to_truth(&s, &p, &e),
+                hausdorff_to_truth(&s, &p[..n], &e),
                 hausdorff_to_truth(&s, &d.points, &e),
             );
             assert!(
@@ -340,6 +394,55 @@ fn smoothing_along_the_curve_lowers_the_error_on_noisy_circles_and_arcs() {
     }
     let mean = ratios.iter().sum::<f64>() / ratios.len() as f64;
     assert!(mean < 0.8, "mean ratio {mean}: {ratios:?}");
+}
+
+#[test]
+fn refinement_removes_the_sagitta_of_a_sparse_circle() {
+    // A clean circle with 16 samples: the polygon through them is off the
+    // circle by its sagitta 1 - cos(pi/16) = 0.0192 (0.68% of the diagonal);
+    // with one four-point midpoint per edge, by that of 32 edges, 0.0048,
+    // plus the rule's error at the midpoints, 1 - (9 cos(pi/16) -
+    // cos(3 pi/16)) / 8 = 5.5e-4: a ratio of about 0.28.
+    let s = Shape::named("circle")
+        .unwrap()
+        .prepare()
+        .uniform(16, 0.0, 0)
+        .unwrap();
+    let (p, e) = curve_noisy(&s.points).unwrap();
+    assert_eq!((p.len(), e.len()), (32, 32));
+    let coarse_e = coarse(16, &e);
+    let (fine, rough) = (
+        hausdorff_to_truth(&s, &p, &e),
+        hausdorff_to_truth(&s, &p[..16], &coarse_e),
+    );
+    let sag = (1.0 - (std::f64::consts::PI / 16.0).cos()) / 8f64.sqrt();
+    assert!((rough - sag).abs() < 0.01 * sag, "{rough} vs {sag}");
+    assert!(fine < 0.3 * rough, "{fine} vs {rough}");
+    // Every midpoint is on the circle to the rule's accuracy.
+    for m in &p[16..] {
+        assert!((m.x.hypot(m.y) - 1.0).abs() < 1e-3, "{m:?}");
+    }
+}
+
+#[test]
+fn refinement_lowers_the_error_on_noisy_sparse_curves() {
+    // The sweep's D = 0.1 on three shapes, five seeds: the midpoints lower
+    // the Hausdorff distance of the smoothed polygon on average (measured
+    // ratios over these 15 instances: 0.57-1.05, mean 0.84; 1 without it).
+    let mut ratios = Vec::new();
+    for name in ["circle", "blob", "arc"] {
+        for seed in 0..5 {
+            let s = noisy(name, 0.2, 0.1, 1, NoiseKind::Normal, seed);
+            let (p, e) = curve_noisy(&s.points).unwrap();
+            let t = triangulate(&s.points, Algorithm::DivideAndConquer).unwrap();
+            let n = denoise(&t).points.len();
+            let fine = hausdorff_to_truth(&s, &p, &e);
+            let rough = hausdorff_to_truth(&s, &p[..n], &coarse(n, &e));
+            ratios.push(fine / rough);
+        }
+    }
+    let mean = ratios.iter().sum::<f64>() / ratios.len() as f64;
+    assert!(mean < 0.9, "mean ratio {mean}: {ratios:?}");
 }
 
 #[test]
@@ -646,17 +749,21 @@ proptest! {
     fn curve_noisy_never_panics_and_outputs_a_graph_of_degree_two(v in points_strategy()) {
         let p = pts(&v);
         let (q, e) = curve_noisy(&p).unwrap();
-        prop_assert!(q.len() <= p.len());
         prop_assert!(q.iter().all(|c| c.x.is_finite() && c.y.is_finite()));
+        prop_assert!(e.windows(2).all(|w| w[0] < w[1]));
         prop_assert!(e.iter().all(|&(a, b)| a < b && b < q.len()));
         prop_assert!(degrees(q.len(), &e).iter().all(|&d| d <= 2));
         // The reconstruction step is `curve` on the denoised points (the
-        // smoothing after it moves points and decides nothing).
+        // smoothing after it moves points and decides nothing; the
+        // refinement only splits edges).
         if !p.is_empty() {
             let t = triangulate(&p, Algorithm::DivideAndConquer).unwrap();
             let d = denoise(&t);
-            prop_assert_eq!(d.points.len(), q.len());
-            prop_assert_eq!(e, curve_points(&d.points).unwrap());
+            let n = d.points.len();
+            prop_assert!(n <= p.len() && n <= q.len());
+            let c = coarse(n, &e);
+            prop_assert_eq!(q.len() - n, e.len() - c.len(), "one midpoint per split edge");
+            prop_assert_eq!(c, curve_points(&d.points).unwrap());
         }
     }
 }
