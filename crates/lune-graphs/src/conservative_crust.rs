@@ -47,16 +47,32 @@ fn voronoi_vertex_in_domain(c: Point) -> Option<Point> {
 /// # Algorithm
 /// Gabriel candidates; reject if the circumcentre of an incident triangle is
 /// in `D`; otherwise test the circumcentre of every triangle incident to a
-/// site of the open disk `B(p, (5/2)|pq|)` (complete disk search, crate
-/// docs; each triangle once), and the centres of the "flat" triangles
-/// directly. Why that suffices: a triangle with exact circumcentre `w` and
-/// radius `R` has its vertices at distance `R ≤ |pw|` (empty circle, `p` a
-/// site) from `w`, so within `2|pw|` of `p`. The computed centre `w'` is
-/// within [`centre_error`]'s `δ` of `w`; when `δ ≤ R'/8` and `w' ∈ D`,
-/// `δ ≤ |pq|/6` and the vertices are within `2(|pq| + δ) < (5/2)|pq|` of `p`.
-/// The triangles with `δ > R'/8` (extreme slivers, rare) form the flat list,
+/// site of the open disk `B(m, 1.21|pq|)`, `m` the midpoint of `pq`
+/// (complete disk search, below; each triangle once), and the centres of the
+/// "flat" triangles directly.
+///
+/// *Why that suffices.* Let a triangle have exact circumcentre `w`, radius
+/// `R`, and computed centre `w'` with `|w − w'| ≤ δ` ([`centre_error`]),
+/// `w' ∈ D`. Then `|w'p|² + |w'q|² = 2|w'm|² + |pq|²/2 ≤ |pq|²`, so
+/// `min(|w'p|, |w'q|) ≤ |pq|/√2`; the circle is empty and `p`, `q` are
+/// sites, so `R ≤ min(|wp|, |wq|) ≤ |pq|/√2 + δ`; each corner `c` is within
+/// `|cw| + |ww'| + |w'm| ≤ R + δ + |pq|/2 ≤ (1/2 + 1/√2)|pq| + 2δ` of `m`.
+/// When `δ ≤ R'/FLAT` (`R'` the computed radius, at most `R + δ`, so
+/// `δ ≤ R/(FLAT − 1)` and then `δ ≤ |pq|/(√2 (FLAT − 2))`), that is below
+/// `1.2085|pq|` for `FLAT = 1024`: every corner is in the search disk. The
+/// triangles with `δ > R'/FLAT` (extreme slivers, rare) form the flat list,
 /// sorted by `x` and searched by the `x`-range of `D`.
 ///
+/// *Why the search is complete.* `p` and `q` are the nearest sites of `m`
+/// (`pq` is Gabriel: no other site in the closed `D`). By the
+/// greedy-routing lemma (crate docs, `search.rs`) every site `v` that is not
+/// a nearest site of `m` has a Delaunay neighbour strictly nearer to `m`, so
+/// the sites of any open disk around `m` that holds `p` induce a connected
+/// subgraph containing `p` (`q` is joined to `p` by the edge itself); a
+/// search from `p` that enters every site passing an `f64` test admitting a
+/// superset of that disk visits all of them. Before the fourth session the
+/// disk was `B(p, 2.5|pq|)` (with `FLAT = 8`), 4.3 times the area.
+
 /// # Exactness
 /// Circumcentres are *inexact* constructions (lune-delaunay's, snapped by
 /// [`voronoi_vertex_in_domain`]); given them, the tests are the exact
@@ -121,15 +137,18 @@ pub fn conservative_crust(t: &Triangulation) -> Graph {
         if around(a) || faces.flat_centre_in(pa, pb) {
             return;
         }
-        // Every site with |pv| < (5/2)|pq| passes (a superset is harmless:
-        // the search only has to cover that disk, module docs).
+        // Every site with |mv| < SEARCH_RADIUS |pq| passes, `m` the
+        // midpoint of pq (a superset is harmless: the search only has to
+        // cover that disk, see the docs). `v - m` is computed as
+        // `(v - p) - (q - p)/2`, accurate relative to |pq| at any offset.
         let reach = SEARCH_RADIUS2 * key(pa, pb) * (1.0 + 1e-12) + f64::MIN_POSITIVE;
-        let found = search.any(
-            |v| m.neighbors(v).iter().copied(),
-            a,
-            |v| key(pa, m.pt(v)) < reach,
-            around,
-        );
+        let (hx, hy) = (0.5 * (pb.x - pa.x), 0.5 * (pb.y - pa.y));
+        let within = |v: u32| {
+            let pv = m.pt(v);
+            let (dx, dy) = ((pv.x - pa.x) - hx, (pv.y - pa.y) - hy);
+            dx * dx + dy * dy < reach
+        };
+        let found = search.any(|v| m.neighbors(v).iter().copied(), a, within, around);
         if !found {
             edges.push((a, b));
         }
@@ -137,8 +156,15 @@ pub fn conservative_crust(t: &Triangulation) -> Graph {
     m.graph(edges)
 }
 
-/// `(5/2)²`: the search radius, in units of `|pq|`, squared.
-const SEARCH_RADIUS2: f64 = 6.25;
+/// `1.21²`: the search radius around the midpoint of `pq`, in units of
+/// `|pq|`, squared (the corners of a face whose centre can be in the disk
+/// are within `(1/2 + 1/√2 + √2/(FLAT - 2))|pq| < 1.2085|pq|` of it; see
+/// [`conservative_crust`]).
+const SEARCH_RADIUS2: f64 = 1.4641;
+
+/// A face is "flat" (tested directly, not through the search) when the
+/// bound on its centre's error exceeds `R'/FLAT`, `R'` the computed radius.
+const FLAT: f64 = 1024.0;
 
 /// `u = 2⁻⁵³`.
 const U: f64 = f64::EPSILON / 2.0;
@@ -156,8 +182,8 @@ struct Faces {
     /// ([`voronoi_vertex_in_domain`]), `None` if it is in no diametral disk.
     centre: Vec<Option<Point>>,
     /// The centres of the faces too flat for [`centre_error`]'s guarantee
-    /// (`error > R'/8`), sorted by `x`: the disk search may not reach their
-    /// corners, so they are tested directly.
+    /// (`error > R'/FLAT`), sorted by `x`: the disk search may not reach
+    /// their corners, so they are tested directly.
     flat: Vec<Point>,
 }
 
@@ -174,7 +200,7 @@ impl Faces {
                 let [a, b, d] = t.triangle(FaceId::from_index(f)).map(|v| t.point(v));
                 let radius2 = key(a, w);
                 let sure = centre_error(a, b, d, w)
-                    .is_some_and(|e| 64.0 * e * e * (1.0 + 1e-12) <= radius2);
+                    .is_some_and(|e| FLAT * FLAT * e * e * (1.0 + 1e-12) <= radius2);
                 if !sure {
                     flat.push(c);
                 }
