@@ -519,8 +519,20 @@ fn project(pts: &[Point], p: usize, nb: &[u32], w: &mut Vec<(f64, f64, f64)>) ->
         cxy += wi * x * y;
         cyy += wi * y * y;
     }
-    let th = 0.5 * (2.0 * cxy).atan2(cxx - cyy);
-    let (sn, cs) = th.sin_cos();
+    // The principal direction (cos θ, sin θ), θ = atan2(2cxy, cxx − cyy)/2,
+    // by the half-angle formulas (no trigonometric calls: 4% of `denoise`'s
+    // instructions). `c2²` and `s2²` are fourth powers of coordinate
+    // differences, within 2^±716 in the predicates' domain: no overflow.
+    let (c2, s2) = (cxx - cyy, 2.0 * cxy);
+    let r2 = (c2 * c2 + s2 * s2).sqrt();
+    let (sn, cs) = if r2 > 0.0 {
+        let cos2 = c2 / r2;
+        let cs = (0.5 * (1.0 + cos2)).sqrt();
+        let sn = (0.5 * (1.0 - cos2)).sqrt().copysign(s2);
+        (sn, cs)
+    } else {
+        (0.0, 1.0)
+    };
     // Foot of p on the line: origin of the local frame (tangent t, normal n).
     let s0 = -mx * cs - my * sn;
     let (fx, fy) = (mx + s0 * cs, my + s0 * sn);
