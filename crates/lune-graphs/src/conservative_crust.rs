@@ -52,7 +52,7 @@ fn voronoi_vertex_in_domain(c: Point) -> Option<Point> {
 /// "flat" triangles directly.
 ///
 /// *Why that suffices.* Let a triangle have exact circumcentre `w`, radius
-/// `R`, and computed centre `w'` with `|w − w'| ≤ δ` ([`centre_error`]),
+/// `R`, and computed centre `w'` with `|w − w'| ≤ δ` (`centre_error`, private),
 /// `w' ∈ D`. Then `|w'p|² + |w'q|² = 2|w'm|² + |pq|²/2 ≤ |pq|²`, so
 /// `min(|w'p|, |w'q|) ≤ |pq|/√2`; the circle is empty and `p`, `q` are
 /// sites, so `R ≤ min(|wp|, |wq|) ≤ |pq|/√2 + δ`; each corner `c` is within
@@ -71,8 +71,9 @@ fn voronoi_vertex_in_domain(c: Point) -> Option<Point> {
 /// subgraph containing `p` (`q` is joined to `p` by the edge itself); a
 /// search from `p` that enters every site passing an `f64` test admitting a
 /// superset of that disk visits all of them. Before the fourth session the
-/// disk was `B(p, 2.5|pq|)` (with `FLAT = 8`), 4.3 times the area.
-
+/// disk was `B(p, 2.5|pq|)` (with `FLAT = 8`), 4.3 times the area. The
+/// bound is tight: the tests reach corners at `1.2065|pq|`.
+///
 /// # Exactness
 /// Circumcentres are *inexact* constructions (lune-delaunay's, snapped by
 /// [`voronoi_vertex_in_domain`]); given them, the tests are the exact
@@ -350,6 +351,80 @@ mod tests {
         }
         assert!(bounded > 2000, "{bounded} bounded");
         assert!(refused > 0, "the flattest triangles are refused");
+    }
+
+    #[test]
+    fn faces_whose_centre_is_in_a_gabriel_disk_have_every_corner_in_the_search_disk() {
+        // The lemma the search rests on (`conservative_crust`'s docs): for a
+        // Gabriel edge pq and a face that is not flat whose computed centre
+        // lies in the closed diametral disk (the exact predicate, as the
+        // crust tests it), every corner is within 1.2085 |pq| of the
+        // midpoint. Checked on uniform, cocircular-heavy (points on a few
+        // circles), clustered and nearly collinear sets. The bound is
+        // tight: the largest ratio seen here is 1.2065 (1/2 + 1/√2 =
+        // 1.2071), so a search radius below it fails this test.
+        use lune_predicates::{diametral_side, DiskSide};
+        let mut s = 0x9e37_79b9_7f4a_7c15u64;
+        let mut u = move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut worst, mut checked) = (0.0f64, 0usize);
+        for trial in 0..400 {
+            let n = 6 + trial % 50;
+            let pts: Vec<Point> = (0..n)
+                .map(|i| match trial % 4 {
+                    0 => Point::new(u(), u()),
+                    1 => {
+                        let (a, r) = (u() * std::f64::consts::TAU, 1.0 + f64::from(i as u32 % 3));
+                        Point::new(r * a.cos(), r * a.sin())
+                    }
+                    2 => {
+                        let c = f64::from(i as u32 % 3);
+                        Point::new(c + 0.05 * u(), 0.3 * c * c + 0.05 * u())
+                    }
+                    _ => Point::new(u(), 1e-3 * u()),
+                })
+                .collect();
+            let Ok(t) = triangulate(&pts, Algorithm::DivideAndConquer) else {
+                continue;
+            };
+            let faces = super::Faces::new(&t);
+            let flat: std::collections::HashSet<u64> = faces
+                .flat
+                .iter()
+                .map(|c| c.x.to_bits() ^ c.y.to_bits().rotate_left(32))
+                .collect();
+            let gabriel = crate::gabriel(&t);
+            for &(a, b) in gabriel.edges() {
+                let (p, q) = (pts[a as usize], pts[b as usize]);
+                let (mx, my) = (0.5 * (p.x + q.x), 0.5 * (p.y + q.y));
+                let len = (q.x - p.x).hypot(q.y - p.y);
+                for (f, c) in faces.centre.iter().enumerate() {
+                    let Some(c) = *c else { continue };
+                    if flat.contains(&(c.x.to_bits() ^ c.y.to_bits().rotate_left(32)))
+                        || diametral_side(p, q, c) == DiskSide::Outside
+                    {
+                        continue;
+                    }
+                    checked += 1;
+                    for v in t.triangle(FaceId::from_index(f)) {
+                        let r = t.point(v);
+                        let ratio = (r.x - mx).hypot(r.y - my) / len;
+                        worst = worst.max(ratio);
+                    }
+                }
+            }
+        }
+        assert!(checked > 1000, "{checked} (edge, face) pairs");
+        assert!(worst < 1.2085, "a corner at {worst} |pq| from the midpoint");
+        assert!(
+            worst * worst < super::SEARCH_RADIUS2,
+            "the search radius misses a corner at {worst} |pq|"
+        );
+        assert!(worst > 1.2, "the families reach the bound: {worst}");
     }
 
     #[test]
