@@ -76,7 +76,7 @@ fn voronoi_vertex_in_domain(c: Point) -> Option<Point> {
 ///
 /// # Exactness
 /// Circumcentres are *inexact* constructions (lune-delaunay's, snapped by
-/// [`voronoi_vertex_in_domain`]); given them, the tests are the exact
+/// `voronoi_vertex_in_domain`); given them, the tests are the exact
 /// [`diametral_side`], and the result is exactly the definition over those
 /// computed centres (the `f64` search bound only ever admits more sites).
 ///
