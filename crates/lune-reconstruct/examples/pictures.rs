@@ -131,10 +131,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     let s = p.noisy(&r, &noise, 2)?;
     let (q, e) = curve_noisy(&s.points)?;
+    let kept = lune_reconstruct::curve::denoise(&lune_delaunay::triangulate(
+        &s.points,
+        lune_delaunay::Algorithm::DivideAndConquer,
+    )?)
+    .points
+    .len();
     let title = format!(
-        "curve-noisy on a blob, eps 0.2, 3 points per sample: {} -> {} points, {} edges",
+        "curve-noisy on a blob, eps 0.2, 3 points per sample: {} -> {} kept points and {} midpoints, {} edges",
         s.points.len(),
-        q.len(),
+        kept,
+        q.len() - kept,
         e.len()
     );
     fs::write(
