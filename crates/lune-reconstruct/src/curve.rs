@@ -36,7 +36,10 @@
 //!    conservative crust drops the longer leg, the corner sees the other
 //!    end at 90° or less, the other end sees the corner straight ahead, and
 //!    the missing leg is longer than the kept edges). At least one of the
-//!    two must have degree 1 (two isolated points are never joined).
+//!    two must have degree 1 (two isolated points are never joined). The
+//!    matching runs in rounds until one joins nothing: an end whose nearest
+//!    candidate was joined elsewhere proposes its next one (each round
+//!    re-examines only the ends at or next to a join of the round before).
 //!
 //! # Invariants
 //! The output is a subgraph of the Delaunay graph, on representative
@@ -44,8 +47,13 @@
 //!
 //! # Complexity
 //! The conservative crust is O(n) expected after the triangulation; the
-//! three repairs touch each vertex's incident edges and Delaunay
-//! neighbours a constant number of times: O(n) (sum of degrees).
+//! degree cap and the long-edge cut touch each vertex's incident edges and
+//! Delaunay neighbours a constant number of times: O(n) (sum of degrees).
+//! End matching: the first round examines every end; a later one only the
+//! ends at or next to a join of the round before, each at the cost of its
+//! Delaunay degree. There are fewer than n joins, so all rounds together
+//! cost O(Σ over joins of the degrees in the two ends' neighbourhoods):
+//! O(n) for bounded degrees (expected for the inputs measured).
 //!
 //! # Exactness
 //! Every decision is an exact predicate from `lune-predicates` on input
@@ -301,39 +309,72 @@ pub fn curve(t: &Triangulation) -> Vec<Edge> {
             .filter(|&r| half(p, r, adj) || half(r, p, adj))
             .min_by(|&x, &y| by_distance(pts, p, x, y))
     };
-    let ends: Vec<usize> = t
+    // Rounds until no join: an end whose nearest candidate joined another
+    // end proposes its next candidate in the following round. A proposal
+    // depends only on the end's own edges and on those of its Delaunay
+    // neighbours, and a join decision on the two ends' edges and proposals,
+    // so each round re-examines only the ends at or next to a join of the
+    // round before (the others would decide as they did): the same result
+    // as recomputing every end each round, in time proportional to the
+    // joins' neighbourhoods. Each end is in at most one join per round (the
+    // proposals are mutual), so the degree stays at most 2.
+    const NONE: u32 = u32::MAX;
+    let mut prop_of = vec![NONE; n];
+    let mut dirty: Vec<usize> = t
         .vertices()
         .map(|v| v.index())
         .filter(|&v| adj.degree(v) <= 1)
         .collect();
-    let props: Vec<(usize, Option<usize>)> = ends.iter().map(|&p| (p, proposal(p, &adj))).collect();
+    let mut seen = vec![0u32; n];
+    let mut round = 0u32;
     let mut joins = Vec::new();
-    for &(p, r) in &props {
-        let Some(r) = r else { continue };
-        if p < r
-            && props
-                .binary_search_by(|x| x.0.cmp(&r))
-                .is_ok_and(|k| props[k].1 == Some(p))
-            && too_long(
-                pts,
-                &adj,
-                p,
-                r,
-                if half(p, r, &adj) && half(r, p, &adj) {
-                    MATCH_RATIO
-                } else {
-                    CORNER_RATIO
-                },
-            ) == Some(false)
-        {
-            joins.push((p, r));
+    while !dirty.is_empty() {
+        round += 1;
+        for &p in &dirty {
+            prop_of[p] = if adj.degree(p) <= 1 {
+                proposal(p, &adj).map_or(NONE, |r| r as u32)
+            } else {
+                NONE
+            };
         }
-    }
-    // Each end is in at most one join (the proposals are mutual), so the
-    // degree stays at most 2.
-    for (p, r) in joins {
-        adj.push(p, r);
-        adj.push(r, p);
+        joins.clear();
+        for &p in &dirty {
+            let r = prop_of[p];
+            if r == NONE || prop_of[r as usize] != p as u32 {
+                continue;
+            }
+            let r = r as usize;
+            // A pair of two re-examined ends is seen from both: once.
+            if seen[r] == round {
+                continue;
+            }
+            seen[p] = round;
+            let ratio = if half(p, r, &adj) && half(r, p, &adj) {
+                MATCH_RATIO
+            } else {
+                CORNER_RATIO
+            };
+            if too_long(pts, &adj, p, r, ratio) == Some(false) {
+                joins.push((p, r));
+            }
+        }
+        dirty.clear();
+        round += 1;
+        for &(p, r) in &joins {
+            adj.push(p, r);
+            adj.push(r, p);
+        }
+        for &(p, r) in &joins {
+            for v in [p, r] {
+                let around = t.neighbors(VertexId::from_index(v)).map(|w| w.index());
+                for w in core::iter::once(v).chain(around) {
+                    if adj.degree(w) <= 1 && seen[w] != round {
+                        seen[w] = round;
+                        dirty.push(w);
+                    }
+                }
+            }
+        }
     }
     let mut out: Vec<Edge> = (0..n)
         .flat_map(|a| {

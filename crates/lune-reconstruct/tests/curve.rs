@@ -135,8 +135,9 @@ fn open_curve_ends_keep_degree_one() {
 fn right_angle_corners_of_the_square_and_zigzag_are_joined() {
     // Piecewise samples (every corner sampled): the conservative crust drops
     // the longer leg at each 90-degree corner; the corner-pair rule restores it.
-    // Measured on the sweep: 15/20 squares and 17/20 zigzags exact; here the
-    // instances of seed 1 at spacing 0.1 and 0.3 of the shortest side.
+    // Measured on the sweep: 20/20 squares and 17/20 zigzags exact (15 and 17
+    // with one round of end matching); here the instances of seed 1 at
+    // spacing 0.1 and 0.3 of the shortest side.
     for name in ["square", "zigzag"] {
         let p = Shape::named(name).unwrap().prepare();
         for f in [0.1, 0.3] {
@@ -144,6 +145,22 @@ fn right_angle_corners_of_the_square_and_zigzag_are_joined() {
             let e = curve_points(&s.points).unwrap();
             assert_eq!(e, normalize(&s.edges), "{name} spacing {f}");
         }
+    }
+}
+
+#[test]
+fn end_matching_runs_in_rounds_until_no_end_joins() {
+    // A square with two steps per side (8 points): the conservative crust
+    // keeps three edges; in the first round of end matching one corner's
+    // nearest candidate is taken by a closer pair, and the corner is joined
+    // in the second round. One round left every one of these squares open
+    // (0 of 5 at this spacing on the sweep).
+    let p = Shape::named("square").unwrap().prepare();
+    for seed in 0..5 {
+        let s = p.piecewise(0.5 * p.shortest_piece(), 0.3, seed).unwrap();
+        assert_eq!(s.points.len(), 8);
+        let e = curve_points(&s.points).unwrap();
+        assert_eq!(e, normalize(&s.edges), "seed {seed}");
     }
 }
 
@@ -159,7 +176,8 @@ fn the_star_tips_are_routed_through() {
         let e = curve_points(&s.points).unwrap();
         assert_eq!(e, normalize(&s.edges), "star spacing {f}, no jitter");
     }
-    // With the sweep's jitter (0.3 of the spacing): measured 12 of 16.
+    // With the sweep's jitter (0.3 of the spacing): measured 15 of 16 (12
+    // with one round of end matching).
     let mut exact = 0;
     for seed in 0..4 {
         for f in [0.1, 0.2, 0.35, 0.5] {
@@ -169,7 +187,7 @@ fn the_star_tips_are_routed_through() {
             assert!(degrees(s.points.len(), &e).iter().all(|&d| d <= 2));
         }
     }
-    assert!(exact >= 10, "{exact} of 16 jittered stars exact");
+    assert!(exact >= 14, "{exact} of 16 jittered stars exact");
 }
 
 #[test]
@@ -600,7 +618,7 @@ fn oracle_curve(
     // r strictly beyond the perpendicular at v to v's edge (or v has none).
     let half =
         |adj: &[Vec<usize>], v: usize, r: usize| adj[v].first().is_none_or(|&qq| obtuse(v, qq, r));
-    let prop = |v: usize| -> Option<usize> {
+    let prop = |adj: &[Vec<usize>], v: usize| -> Option<usize> {
         if adj[v].len() > 1 {
             return None;
         }
@@ -609,26 +627,32 @@ fn oracle_curve(
             .copied()
             .filter(|&r| adj[r].len() <= 1 && !adj[v].contains(&r))
             .filter(|&r| !(adj[v].is_empty() && adj[r].is_empty()))
-            .filter(|&r| half(&adj, v, r) || half(&adj, r, v))
+            .filter(|&r| half(adj, v, r) || half(adj, r, v))
             .min_by(|&x, &y| by(v, x, y))
     };
-    let props: Vec<Option<usize>> = (0..n).map(prop).collect();
-    let mut joins = Vec::new();
-    for v in 0..n {
-        if let Some(r) = props[v] {
-            let ratio = if half(&adj, v, r) && half(&adj, r, v) {
-                MATCH_RATIO
-            } else {
-                CORNER_RATIO
-            };
-            if v < r && props[r] == Some(v) && too_long(&adj, v, r, ratio) == Some(false) {
-                joins.push((v, r));
+    // Rounds of mutual proposals until none joins.
+    loop {
+        let props: Vec<Option<usize>> = (0..n).map(|v| prop(&adj, v)).collect();
+        let mut joins = Vec::new();
+        for v in 0..n {
+            if let Some(r) = props[v] {
+                let ratio = if half(&adj, v, r) && half(&adj, r, v) {
+                    MATCH_RATIO
+                } else {
+                    CORNER_RATIO
+                };
+                if v < r && props[r] == Some(v) && too_long(&adj, v, r, ratio) == Some(false) {
+                    joins.push((v, r));
+                }
             }
         }
-    }
-    for (a, b) in joins {
-        adj[a].push(b);
-        adj[b].push(a);
+        if joins.is_empty() {
+            break;
+        }
+        for (a, b) in joins {
+            adj[a].push(b);
+            adj[b].push(a);
+        }
     }
     let mut out: Vec<(usize, usize)> = (0..n)
         .flat_map(|a| adj[a].iter().filter(move |&&b| a < b).map(move |&b| (a, b)))
