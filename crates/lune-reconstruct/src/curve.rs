@@ -39,7 +39,7 @@
 //!    two must have degree 1 (two isolated points are never joined). The
 //!    matching runs in rounds until one joins nothing: an end whose nearest
 //!    candidate was joined elsewhere proposes its next one (each round
-//!    re-examines only the ends at or next to a join of the round before).
+//!    re-examines only the ends a join of the round before can affect).
 //!
 //! # Invariants
 //! The output is a subgraph of the Delaunay graph, on representative
@@ -50,8 +50,8 @@
 //! degree cap and the long-edge cut touch each vertex's incident edges and
 //! Delaunay neighbours a constant number of times: O(n) (sum of degrees).
 //! End matching: the first round examines every end; a later one only the
-//! ends at or next to a join of the round before, each at the cost of its
-//! Delaunay degree. There are fewer than n joins, so all rounds together
+//! ends a join of the round before can affect (at or next to it), each at
+//! the cost of its Delaunay degree. There are fewer than n joins, so all rounds together
 //! cost O(Σ over joins of the degrees in the two ends' neighbourhoods):
 //! O(n) for bounded degrees (expected for the inputs measured).
 //!
@@ -313,8 +313,8 @@ pub fn curve(t: &Triangulation) -> Vec<Edge> {
     // end proposes its next candidate in the following round. A proposal
     // depends only on the end's own edges and on those of its Delaunay
     // neighbours, and a join decision on the two ends' edges and proposals,
-    // so each round re-examines only the ends at or next to a join of the
-    // round before (the others would decide as they did): the same result
+    // so each round re-examines only the ends a join of the round before can
+    // affect (below; the others would decide as they did): the same result
     // as recomputing every end each round, in time proportional to the
     // joins' neighbourhoods. Each end is in at most one join per round (the
     // proposals are mutual), so the degree stays at most 2.
@@ -364,13 +364,26 @@ pub fn curve(t: &Triangulation) -> Vec<Edge> {
             adj.push(p, r);
             adj.push(r, p);
         }
+        // Who may decide differently now: a joined vertex still an end
+        // (degree 0 -> 1) and its neighbours (it is a new candidate for them,
+        // seen from a new edge); for a joined vertex of degree 2, only the
+        // neighbours that proposed it (losing another candidate does not
+        // change a nearest one).
+        let mut mark = |w: usize, dirty: &mut Vec<usize>| {
+            if adj.degree(w) <= 1 && seen[w] != round {
+                seen[w] = round;
+                dirty.push(w);
+            }
+        };
         for &(p, r) in &joins {
             for v in [p, r] {
-                let around = t.neighbors(VertexId::from_index(v)).map(|w| w.index());
-                for w in core::iter::once(v).chain(around) {
-                    if adj.degree(w) <= 1 && seen[w] != round {
-                        seen[w] = round;
-                        dirty.push(w);
+                let still_end = adj.degree(v) <= 1;
+                if still_end {
+                    mark(v, &mut dirty);
+                }
+                for w in t.neighbors(VertexId::from_index(v)).map(|w| w.index()) {
+                    if still_end || prop_of[w] == v as u32 {
+                        mark(w, &mut dirty);
                     }
                 }
             }
