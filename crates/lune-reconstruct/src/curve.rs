@@ -563,9 +563,10 @@ fn project(pts: &[Point], p: usize, nb: &[u32], w: &mut Vec<(f64, f64, f64)>) ->
         ((-d2(q) / h2).exp(), q.x - o.x, q.y - o.y)
     }));
     let w = &w[..];
-    let sw: f64 = w.iter().map(|t| t.0).sum();
-    let mx = w.iter().map(|t| t.0 * t.1).sum::<f64>() / sw;
-    let my = w.iter().map(|t| t.0 * t.2).sum::<f64>() / sw;
+    let (sw, swx, swy) = w.iter().fold((0.0, 0.0, 0.0), |(a, b, c), &(wi, x, y)| {
+        (a + wi, b + wi * x, c + wi * y)
+    });
+    let (mx, my) = (swx / sw, swy / sw);
     let (mut cxx, mut cxy, mut cyy) = (0.0, 0.0, 0.0);
     for &(wi, x, y) in w {
         let (x, y) = (x - mx, y - my);
@@ -596,19 +597,28 @@ fn project(pts: &[Point], p: usize, nb: &[u32], w: &mut Vec<(f64, f64, f64)>) ->
     // input (in input units its entries are lengths to the powers 0..4).
     let hr = h2.sqrt();
     let ih = 1.0 / hr;
-    let mut m = [[0.0f64; 4]; 3];
+    // The normal matrix has five distinct entries, the weighted power sums
+    // of u up to u⁴, and the right-hand side three.
+    let (mut su, mut sv) = ([0.0f64; 5], [0.0f64; 3]);
     for &(wi, x, y) in w {
         let (dx, dy) = (x - fx, y - fy);
         let u = (dx * cs + dy * sn) * ih;
         let v = (-dx * sn + dy * cs) * ih;
-        let basis = [1.0, u, u * u];
-        for r in 0..3 {
-            for c in 0..3 {
-                m[r][c] += wi * basis[r] * basis[c];
-            }
-            m[r][3] += wi * basis[r] * v;
-        }
+        let (w1, w2) = (wi * u, wi * u * u);
+        su[0] += wi;
+        su[1] += w1;
+        su[2] += w2;
+        su[3] += w2 * u;
+        su[4] += w2 * u * u;
+        sv[0] += wi * v;
+        sv[1] += w1 * v;
+        sv[2] += w2 * v;
     }
+    let m = [
+        [su[0], su[1], su[2], sv[0]],
+        [su[1], su[2], su[3], sv[1]],
+        [su[2], su[3], su[4], sv[2]],
+    ];
     let coef = solve3(m).unwrap_or([
         0.0, 0.0, 0.0, // the line itself
     ]);
