@@ -392,10 +392,18 @@ mod tests {
                 continue;
             };
             let faces = super::Faces::new(&t);
-            let flat: std::collections::HashSet<u64> = faces
-                .flat
+            // Not flat: the same criterion as `Faces::new`, per face.
+            let computed = t.voronoi();
+            let sure: Vec<bool> = computed
+                .vertices()
                 .iter()
-                .map(|c| c.x.to_bits() ^ c.y.to_bits().rotate_left(32))
+                .enumerate()
+                .map(|(f, &w)| {
+                    let [a, b, d] = t.triangle(FaceId::from_index(f)).map(|v| t.point(v));
+                    centre_error(a, b, d, w).is_some_and(|e| {
+                        super::FLAT * super::FLAT * e * e * (1.0 + 1e-12) <= super::key(a, w)
+                    })
+                })
                 .collect();
             let gabriel = crate::gabriel(&t);
             for &(a, b) in gabriel.edges() {
@@ -404,9 +412,7 @@ mod tests {
                 let len = (q.x - p.x).hypot(q.y - p.y);
                 for (f, c) in faces.centre.iter().enumerate() {
                     let Some(c) = *c else { continue };
-                    if flat.contains(&(c.x.to_bits() ^ c.y.to_bits().rotate_left(32)))
-                        || diametral_side(p, q, c) == DiskSide::Outside
-                    {
+                    if !sure[f] || diametral_side(p, q, c) == DiskSide::Outside {
                         continue;
                     }
                     checked += 1;

@@ -41,7 +41,9 @@
 //! is complete by the greedy-routing lemma: a site `v ≠ p` has a Delaunay
 //! neighbour strictly closer to `p` (the Voronoi cell of `v` is cut out by
 //! its Delaunay neighbours' half-planes, and `p` is outside it), so the sites
-//! in `B(p, R)` induce a connected subgraph containing `p`.
+//! in `B(p, R)` induce a connected subgraph containing `p`. The conservative
+//! crust searches a disk around the edge's midpoint instead, by the same
+//! lemma (its nearest sites are the edge's two ends).
 //!
 //! # Example
 //! ```

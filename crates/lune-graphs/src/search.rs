@@ -1,6 +1,7 @@
 //! The complete witness search shared by the RNG, the beta-skeletons and the
 //! conservative crust: a graph search in the Delaunay triangulation from a
-//! site `a` over the sites inside an open disk centred at `a`.
+//! site `a` over the sites inside an open disk centred at `a` (for the
+//! conservative crust: centred at the edge's midpoint, see its docs).
 //!
 //! # Why it is complete (greedy-routing lemma)
 //! Let `x` be any point and `v` a site that is not a nearest site of `x`.
@@ -173,9 +174,13 @@ impl DiskSearch {
         false
     }
 
-    /// Visit every site `v ≠ a` with `within(v)` (which must describe an open
-    /// disk centred at `a`, see the module docs) reachable from `a`; stop and
-    /// return `true` as soon as `f(v)` returns `true`.
+    /// Visit every site `v ≠ a` with `within(v)` reachable from `a` through
+    /// such sites; stop and return `true` as soon as `f(v)` returns `true`.
+    /// Complete for an open disk `B(x, R)` when `within` admits (a superset
+    /// of) it and `a` is a nearest site of `x` from which every nearest site
+    /// of `x` is reached inside the disk: `x = a` (module docs), or the
+    /// midpoint of a Gabriel edge from one of its ends (the conservative
+    /// crust).
     pub(crate) fn any<I: IntoIterator<Item = u32>>(
         &mut self,
         neighbors: impl Fn(u32) -> I,

@@ -580,11 +580,18 @@ fn project(pts: &[Point], p: usize, nb: &[u32], w: &mut Vec<(f64, f64, f64)>) ->
     // differences, within 2^±716 in the predicates' domain: no overflow.
     let (c2, s2) = (cxx - cyy, 2.0 * cxy);
     let r2 = (c2 * c2 + s2 * s2).sqrt();
+    // θ ∈ (−π/2, π/2], so cos θ ≥ 0 and sin θ has the sign of s2; the larger
+    // of the two comes from its half-angle formula (no cancellation) and the
+    // other from sin 2θ = 2 sin θ cos θ.
     let (sn, cs) = if r2 > 0.0 {
         let cos2 = c2 / r2;
-        let cs = (0.5 * (1.0 + cos2)).sqrt();
-        let sn = (0.5 * (1.0 - cos2)).sqrt().copysign(s2);
-        (sn, cs)
+        if cos2 >= 0.0 {
+            let cs = (0.5 * (1.0 + cos2)).sqrt();
+            (s2 / (2.0 * r2 * cs), cs)
+        } else {
+            let sn = (0.5 * (1.0 - cos2)).sqrt().copysign(s2);
+            (sn, s2 / (2.0 * r2 * sn))
+        }
     } else {
         (0.0, 1.0)
     };

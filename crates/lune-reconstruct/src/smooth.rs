@@ -43,20 +43,21 @@
 //!    end edge the quadratic rule `(6 p₁ + 12 p₂ − 2 p₃) / 16` through the
 //!    end `p₁` and the next two), and the edge becomes two. A polygon with
 //!    one vertex per sample cuts every arc by its sagitta, `r (1 − cos θ/2)`
-//!    for an edge subtending `θ`: at the sweep's eps 0.2 (about 16 samples
-//!    on a circle) that is 0.7% of the bounding-box diagonal, as much as the
-//!    whole 1% budget of a noisy sample leaves. The four-point rule
+//!    for an edge subtending `θ`: at the sweep's eps 0.2 (19–20 samples on a
+//!    circle) that is 0.5% of the bounding-box diagonal, half the 1% goal
+//!    for a noisy sample. The four-point rule
 //!    reproduces cubics, so the midpoint of a circle's edge is off by
 //!    `O(θ⁴ r)` (0.05% of the radius at 16 edges) instead of `θ² r / 8`;
 //!    one level is enough. Measured on the noisy sweep (50 instances per
 //!    level, seeds 0–4): median Hausdorff/diagonal 0.79 → 0.67% (D 0.05),
-//!    1.49 → 1.37% (D 0.1), 2.87 → 2.52% (D 0.2).
+//!    1.49 → 1.40% (D 0.1), 2.87 → 2.52% (D 0.2).
 //!
 //! Windows whose data points are exactly collinear (exact
 //! [`lune_predicates::orient2d`] on every consecutive triple, with distinct
 //! points) are not fitted: their centre vertex keeps its position, so exactly
 //! collinear input does not move (and the midpoints of evenly spaced
-//! collinear points are their exact midpoints). The vertices keep their
+//! collinear points are their midpoints, up to the rounding of the rule's
+//! sums: bit for bit on small integer coordinates). The vertices keep their
 //! indices and the graph's shape: the refinement only subdivides edges, so
 //! contracting the midpoints gives back `curve`'s edges.
 //!
@@ -580,4 +581,130 @@ fn combine<const K: usize>(t: [(f64, Point); K]) -> Point {
     let x = t.iter().map(|(w, p)| w * p.x).sum::<f64>() / 16.0;
     let y = t.iter().map(|(w, p)| w * p.y).sum::<f64>() / 16.0;
     Point::new(x, y)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn circle(n: usize, r: f64) -> Vec<Point> {
+        (0..n)
+            .map(|i| {
+                let a = i as f64 * std::f64::consts::TAU / n as f64;
+                Point::new(3.0 + r * a.cos(), -2.0 + r * a.sin())
+            })
+            .collect()
+    }
+
+    #[test]
+    fn taubin_fit_recovers_an_exact_circle() {
+        let p = circle(7, 2.5);
+        let mut s = Sums::new(p[0], 1.0);
+        for &q in &p {
+            s.update(q, 1.0);
+        }
+        let f = s.fit().unwrap();
+        // Every point is on the fit, and a point outside projects radially.
+        for &q in &p {
+            assert!(f.closest(q).unwrap().0.abs() < 1e-12);
+        }
+        let (d, q) = f.closest(Point::new(3.0 + 4.0, -2.0)).unwrap();
+        assert!((d - 1.5).abs() < 1e-12 && (q.x - 5.5).abs() < 1e-12 && q.y.abs() - 2.0 < 1e-12);
+    }
+
+    #[test]
+    fn taubin_fit_of_nearly_collinear_points_is_a_line() {
+        let p: Vec<Point> = (0..9)
+            .map(|i| Point::new(i as f64, 1e-9 * f64::from(i % 2)))
+            .collect();
+        let mut s = Sums::new(p[4], 4.0);
+        for &q in &p {
+            s.update(q, 1.0);
+        }
+        let f = s.fit().unwrap();
+        let (_, q) = f.closest(Point::new(2.0, 1.0)).unwrap();
+        assert!((q.x - 2.0).abs() < 1e-6 && q.y.abs() < 1e-6, "{q:?}");
+    }
+
+    #[test]
+    fn sliding_sums_equal_fresh_sums() {
+        let p = circle(40, 1e6);
+        let mut s = Sums::new(p[3], 1e6);
+        for &q in &p[0..9] {
+            s.update(q, 1.0);
+        }
+        for t in 0..20 {
+            s.update(p[t], -1.0);
+            s.update(p[t + 9], 1.0);
+        }
+        let mut f = Sums::new(p[3], 1e6);
+        for &q in &p[20..29] {
+            f.update(q, 1.0);
+        }
+        for a in 0..5 {
+            for b in 0..5 - a {
+                assert!((s.p[a][b] - f.p[a][b]).abs() < 1e-9 * (1.0 + f.p[a][b].abs()));
+            }
+        }
+    }
+
+    #[test]
+    fn refine_splits_the_edges_of_long_chains_only() {
+        // Path 0-1-2-3-4-5 (6 points, on the x axis), cycle 6..=11 (a
+        // hexagon), a 4-point path 12-13-14-15 (too short: left alone) and
+        // an isolated vertex 16.
+        let mut pts: Vec<Point> = (0..6).map(|i| Point::new(f64::from(i), 0.0)).collect();
+        pts.extend(circle(6, 1.0));
+        pts.extend((0..4).map(|i| Point::new(f64::from(i), 5.0)));
+        pts.push(Point::new(9.0, 9.0));
+        let mut edges = vec![(0, 1), (1, 2), (2, 3), (3, 4), (4, 5)];
+        edges.extend(
+            (0..6)
+                .map(|i| (6 + i, 6 + (i + 1) % 6))
+                .map(|(a, b)| (a.min(b), a.max(b))),
+        );
+        edges.extend([(12, 13), (13, 14), (14, 15)]);
+        let ch = chains(pts.len(), &edges);
+        let (out, e) = refine(pts.clone(), &ch, &edges);
+        // 5 + 6 midpoints after the 17 vertices, which keep their positions.
+        assert_eq!(out.len(), 17 + 11);
+        assert_eq!(out[..17], pts[..]);
+        // Sorted, no repeats, degree at most 2, every midpoint between the
+        // two ends of the edge it split.
+        assert!(e.windows(2).all(|w| w[0] < w[1]));
+        let mut deg = vec![0; out.len()];
+        for &(a, b) in &e {
+            assert!(a < b && b < out.len());
+            deg[a] += 1;
+            deg[b] += 1;
+        }
+        assert!(deg.iter().all(|&d| d <= 2));
+        assert_eq!(deg[16], 0);
+        assert_eq!(e.len(), 2 * 11 + 3);
+        assert!(e.contains(&(12, 13)) && e.contains(&(13, 14)) && e.contains(&(14, 15)));
+        // The path's midpoints: the exact midpoints of its evenly spaced
+        // collinear points (the quadratic rule at the ends, the four-point
+        // rule inside); the hexagon's: on its circle to the rule's accuracy,
+        // 1 - (9 cos 30° - cos 90°) / 8 = 2.6% of the radius for 6 edges.
+        let mut path_mids: Vec<f64> = (17..28)
+            .filter(|&m| out[m].y == 0.0)
+            .map(|m| out[m].x)
+            .collect();
+        path_mids.sort_by(f64::total_cmp);
+        assert_eq!(path_mids, vec![0.5, 1.5, 2.5, 3.5, 4.5]);
+        for m in out[17..].iter().filter(|q| q.y != 0.0) {
+            let r = (m.x - 3.0).hypot(m.y + 2.0);
+            let expect = (9.0 * (std::f64::consts::PI / 6.0).cos()) / 8.0;
+            assert!((r - expect).abs() < 1e-12, "{m:?}: radius {r}");
+        }
+    }
+
+    #[test]
+    fn chains_are_paths_then_cycles() {
+        // Path 4-2-0, cycle 1-3-5, isolated 6.
+        let c = chains(7, &[(0, 2), (2, 4), (1, 3), (3, 5), (1, 5)]);
+        assert_eq!(c.order, vec![0, 2, 4, 1, 3, 5]);
+        assert_eq!(c.start, vec![0, 3, 6]);
+        assert_eq!(c.closed, vec![false, true]);
+    }
 }
