@@ -144,12 +144,28 @@ fn by_distance(pts: &[Point], p: usize, q: usize, r: usize) -> Ordering {
 /// Adjacency of a graph of maximum degree 2 (the capped graph of
 /// [`curve`]): each vertex's neighbours in insertion order, without a heap
 /// allocation per vertex.
+#[derive(Clone)]
 struct Deg2 {
     nb: Vec<[u32; 2]>,
     len: Vec<u8>,
 }
 
 impl Deg2 {
+    /// The edges `(a, b)`, `a < b`, sorted.
+    fn edges(&self) -> Vec<Edge> {
+        let mut out: Vec<Edge> = (0..self.len.len())
+            .flat_map(|a| {
+                self.of(a)
+                    .iter()
+                    .map(|&b| b as usize)
+                    .filter(move |&b| a < b)
+                    .map(move |b| (a, b))
+            })
+            .collect();
+        out.sort_unstable();
+        out
+    }
+
     fn of(&self, v: usize) -> &[u32] {
         &self.nb[v][..usize::from(self.len[v])]
     }
@@ -229,6 +245,16 @@ fn too_long(pts: &[Point], adj: &Deg2, p: usize, r: usize, ratio: f64) -> Option
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn curve(t: &Triangulation) -> Vec<Edge> {
+    let mut adj = capped(t);
+    // 4. End matching.
+    match_ends(t, &mut adj, false);
+    // 5. Isolated samples (sharp tips) routed through the edge they face.
+    crate::tips::insert_isolated(t, adj.edges())
+}
+
+/// Steps 1–3 of [`curve`]: the conservative crust, capped at degree 2, with
+/// the long-edge cut applied.
+fn capped(t: &Triangulation) -> Deg2 {
     let pts = t.points();
     let n = pts.len();
     // The conservative crust as compressed rows (neighbours increasing).
@@ -293,7 +319,17 @@ pub fn curve(t: &Triangulation) -> Vec<Edge> {
     for (a, b) in cut {
         adj.remove(a, b);
     }
-    // 4. End matching: mutual half-neighbour proposals among ends.
+    adj
+}
+
+/// Step 4 of [`curve`], end matching (module docs), on the capped graph
+/// `adj`: rounds of mutual half-neighbour proposals among the ends until a
+/// round joins nothing. With `every_end` every end is re-examined each round
+/// (the definition; for the test that the worklist gives the same result).
+/// Returns the number of rounds that joined something.
+fn match_ends(t: &Triangulation, adj: &mut Deg2, every_end: bool) -> u32 {
+    let pts = t.points();
+    let n = pts.len();
     // `r` lies strictly beyond the perpendicular at `p` to `p`'s edge (or `p` has none).
     let half = |p: usize, r: usize, adj: &Deg2| {
         adj.of(p)
@@ -328,11 +364,12 @@ pub fn curve(t: &Triangulation) -> Vec<Edge> {
     let mut seen = vec![0u32; n];
     let mut round = 0u32;
     let mut joins = Vec::new();
+    let mut joining = 0;
     while !dirty.is_empty() {
         round += 1;
         for &p in &dirty {
             prop_of[p] = if adj.degree(p) <= 1 {
-                proposal(p, &adj).map_or(NONE, |r| r as u32)
+                proposal(p, adj).map_or(NONE, |r| r as u32)
             } else {
                 NONE
             };
@@ -349,20 +386,32 @@ pub fn curve(t: &Triangulation) -> Vec<Edge> {
                 continue;
             }
             seen[p] = round;
-            let ratio = if half(p, r, &adj) && half(r, p, &adj) {
+            let ratio = if half(p, r, adj) && half(r, p, adj) {
                 MATCH_RATIO
             } else {
                 CORNER_RATIO
             };
-            if too_long(pts, &adj, p, r, ratio) == Some(false) {
+            if too_long(pts, adj, p, r, ratio) == Some(false) {
                 joins.push((p, r));
             }
         }
         dirty.clear();
         round += 1;
+        joining += u32::from(!joins.is_empty());
         for &(p, r) in &joins {
             adj.push(p, r);
             adj.push(r, p);
+        }
+        if every_end {
+            // The definition: every end again.
+            if !joins.is_empty() {
+                dirty.extend(
+                    t.vertices()
+                        .map(|v| v.index())
+                        .filter(|&v| adj.degree(v) <= 1),
+                );
+            }
+            continue;
         }
         // Who may decide differently now: a joined vertex still an end
         // (degree 0 -> 1) and its neighbours (it is a new candidate for them,
@@ -389,18 +438,7 @@ pub fn curve(t: &Triangulation) -> Vec<Edge> {
             }
         }
     }
-    let mut out: Vec<Edge> = (0..n)
-        .flat_map(|a| {
-            adj.of(a)
-                .iter()
-                .map(|&b| b as usize)
-                .filter(move |&b| a < b)
-                .map(move |b| (a, b))
-        })
-        .collect();
-    out.sort_unstable();
-    // 5. Isolated samples (sharp tips) routed through the edge they face.
-    crate::tips::insert_isolated(t, out)
+    joining
 }
 
 /// [`curve`] of raw points (triangulated with lune's default algorithm).
@@ -1001,4 +1039,72 @@ pub fn curve_noisy(points: &[Point]) -> Result<(Vec<Point>, Vec<Edge>), CurveErr
         })
         .collect();
     Ok(crate::smooth::smooth_along(&data, &pos, &d.points, &edges))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{capped, match_ends};
+    use crate::sample::{Noise, NoiseKind, Shape};
+    use lune_delaunay::{triangulate, Algorithm, Point};
+
+    #[test]
+    fn end_matching_worklist_equals_recomputing_every_end_each_round() {
+        // The worklist re-examines only the ends a join can affect; the
+        // definition re-examines every end each round. Same edges on uniform
+        // points (many ends, up to a dozen rounds), grid-snapped points
+        // (ties), noisy samples and corner shapes. A worklist that forgot the
+        // proposers of a vertex now of degree 2 fails here (checked).
+        let mut s = 0x2545_f491_4f6c_dd1du64;
+        let mut u = move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut inputs: Vec<Vec<Point>> = Vec::new();
+        for k in 0..40 {
+            let n = 50 + 97 * k;
+            inputs.push((0..n).map(|_| Point::new(u(), u())).collect());
+            inputs.push(
+                (0..n)
+                    .map(|_| Point::new((u() * 40.0).round(), (u() * 40.0).round()))
+                    .collect(),
+            );
+        }
+        for (name, d) in [("blob", 0.2), ("two-circles", 0.3), ("spiral", 0.2)] {
+            let p = Shape::named(name).unwrap().prepare();
+            for seed in 0..4 {
+                let clean = p.adaptive(0.1, 0.3, seed).unwrap();
+                let noise = Noise {
+                    factor: d,
+                    per_sample: 2,
+                    kind: NoiseKind::Disk,
+                    outliers: 5,
+                };
+                inputs.push(p.noisy(&clean, &noise, seed).unwrap().points);
+            }
+        }
+        for name in ["square", "star", "zigzag"] {
+            let p = Shape::named(name).unwrap().prepare();
+            for seed in 0..4 {
+                inputs.push(
+                    p.piecewise(0.5 * p.shortest_piece(), 0.3, seed)
+                        .unwrap()
+                        .points,
+                );
+            }
+        }
+        let mut multi = 0;
+        for pts in &inputs {
+            let t = triangulate(pts, Algorithm::DivideAndConquer).unwrap();
+            let start = capped(&t);
+            let (mut fast, mut full) = (start.clone(), start);
+            let rounds = match_ends(&t, &mut fast, false);
+            assert_eq!(match_ends(&t, &mut full, true), rounds);
+            assert_eq!(fast.edges(), full.edges(), "{} points", pts.len());
+            multi += usize::from(rounds > 1);
+        }
+        // Many inputs join in more than one round.
+        assert!(multi > 20, "{multi} of {} inputs", inputs.len());
+    }
 }
