@@ -292,18 +292,22 @@ mod tests {
         ]
     }
 
+    /// Deterministic uniform numbers in [0, 1) (xorshift64).
+    fn uniform(mut s: u64) -> impl FnMut() -> f64 {
+        move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
     #[test]
     fn centre_error_bounds_the_computed_circumcentre() {
         // Families: unit-size triangles; small ones far from the origin (the
         // final addition's rounding dominates); nearly flat ones (the
         // determinant's); and scaled ones. Deterministic xorshift.
-        let mut s = 0x2545_f491_4f6c_dd1du64;
-        let mut unit = move || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut unit = uniform(0x2545_f491_4f6c_dd1d);
         let (mut bounded, mut refused) = (0, 0);
         for i in 0..3000i32 {
             let (off, size) = match i % 5 {
@@ -364,13 +368,7 @@ mod tests {
         // tight: the largest ratio seen here is 1.2065 (1/2 + 1/√2 =
         // 1.2071), so a search radius below it fails this test.
         use lune_predicates::{diametral_side, DiskSide};
-        let mut s = 0x9e37_79b9_7f4a_7c15u64;
-        let mut u = move || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut u = uniform(0x9e37_79b9_7f4a_7c15);
         let (mut worst, mut checked) = (0.0f64, 0usize);
         for trial in 0..400 {
             let n = 6 + trial % 50;
