@@ -1,6 +1,7 @@
 //! Print the wall time of each graph on `n` uniform points (default 10^6):
 //! `cargo run --release -p lune-graphs --example phases -- 1000000`.
 //! (A quick look; the criterion bench `benches/graphs.rs` is the measurement.)
+//! `... -- N rng` times `rng` five times, `... -- N prox` `proximity_graphs`.
 
 use lune_delaunay::{triangulate, Algorithm, Point};
 use std::time::Instant;
@@ -50,6 +51,12 @@ fn main() {
         );
         s
     };
+    if std::env::args().nth(2).as_deref() == Some("rng") {
+        for _ in 0..5 {
+            time("rng", &|| lune_graphs::rng(&t).len());
+        }
+        return;
+    }
     if std::env::args().nth(2).as_deref() == Some("prox") {
         for _ in 0..5 {
             time("proximity_graphs", &|| {

@@ -263,9 +263,9 @@ pub(crate) fn scan(t: &Triangulation, rng: RngTest) -> Scanned {
             if !in_lune(pa, pb, c) && !in_lune(pa, pb, d) {
                 f |= URQ;
                 if let Some(s) = search.as_mut() {
-                    if (half_lune_covered(pa, pb, c) && half_lune_covered(pa, pb, d))
-                        || !s.lune_has_site(t, e)
-                    {
+                    let left = !half_lune_covered(pa, pb, c);
+                    let right = !half_lune_covered(pa, pb, d);
+                    if !(left || right) || !s.lune_has_site(t, e, left, right) {
                         f |= RNG;
                     }
                 }

@@ -43,7 +43,9 @@
 //! its Delaunay neighbours' half-planes, and `p` is outside it), so the sites
 //! in `B(p, R)` induce a connected subgraph containing `p`. The conservative
 //! crust searches a disk around the edge's midpoint instead, by the same
-//! lemma (its nearest sites are the edge's two ends).
+//! lemma (its nearest sites are the edge's two ends), and the RNG the disk
+//! through `p` and `q` that holds an uncertified half-lune and its apex (the
+//! sites of any open disk that contains a site are connected).
 //!
 //! # Example
 //! ```

@@ -25,11 +25,13 @@ use lune_predicates::{compare_distance, lune_side};
 /// 3. The 60° certificate: if the apex angle of each incident triangle is
 ///    at most 60°, each open half-lune lies inside that triangle's open
 ///    circumdisk (empty), so the lune is empty: accept without a search.
-/// 4. Complete search: a graph search from `p` over the Delaunay neighbours
-///    inside the open disk `B(p, |pq|)`, which contains the lune; by the
-///    greedy-routing lemma (see the crate docs, "Completeness of the witness
-///    searches") every site of that disk is reached. Stop at the first
-///    witness.
+/// 4. Complete search of each uncertified half-lune: a graph search from
+///    its apex over the sites inside the open disk through `p` and `q`
+///    whose centre is `0.2887·|pq|` from the midpoint on that side, which
+///    contains the apex and the half-lune; the sites of an open disk that
+///    contains a site are connected in the triangulation (greedy-routing
+///    lemma; see `docs/graphs.md`, "RNG"), so every site of that disk is
+///    reached. Stop at the first witness.
 ///
 /// The common shortcut that looks for witnesses only among the Delaunay
 /// neighbours of `p` and `q` is wrong (it misses witnesses two steps away).
@@ -37,7 +39,7 @@ use lune_predicates::{compare_distance, lune_side};
 /// # Complexity
 /// O(n) predicates after the triangulation for uniformly distributed points
 /// (a constant expected number of sites in each disk); worst case
-/// O(Σ over candidates of the sites in `B(p, |pq|)`), i.e. O(n²).
+/// O(Σ over candidates of the sites in those disks), i.e. O(n²).
 ///
 /// # Exactness
 /// Exact: [`compare_distance`], [`lune_side`], and the Gabriel test.

@@ -1,7 +1,9 @@
 //! The complete witness search shared by the RNG, the beta-skeletons and the
-//! conservative crust: a graph search in the Delaunay triangulation from a
-//! site `a` over the sites inside an open disk centred at `a` (for the
-//! conservative crust: centred at the edge's midpoint, see its docs).
+//! conservative crust: a graph search in the Delaunay triangulation over the
+//! sites inside an open disk, from a site inside it: centred at `a` (the
+//! beta-skeletons), at the edge's midpoint (the conservative crust, see its
+//! docs), or through both ends of the edge with the apex of an uncertified
+//! side inside (the RNG, [`DiskSearch::lune_has_site`]).
 //!
 //! # Why it is complete (greedy-routing lemma)
 //! Let `x` be any point and `v` a site that is not a nearest site of `x`.
@@ -24,6 +26,15 @@
 //! `|av| < R` visits all of them. Any region contained in `B(a, R)` is thus
 //! searched completely.
 //!
+//! *Any open disk.* The same holds for every open disk `B(x, R)` that
+//! contains a site: from each of its sites the lemma descends, inside the
+//! disk, to a nearest site of `x`; the nearest sites of `x` (at distance
+//! `< R`) lie on one empty circle, so they are the corners of one cell of
+//! the Delaunay subdivision (or the two ends of one of its edges), whose
+//! boundary edges every Delaunay triangulation contains. So the disk's sites
+//! induce a connected subgraph, and a search from ANY of them that enters
+//! (a superset of) the disk's sites visits all of them.
+//!
 //! # Cost
 //! Linear in the number of sites inside the disk plus their degrees; for
 //! uniform points and an edge of typical length, a handful of sites.
@@ -32,6 +43,49 @@ use crate::fused::{certainly_shorter, key};
 use core::cmp::Ordering;
 use lune_delaunay::{EdgeRef, Point, Triangulation};
 use lune_predicates::compare_distance;
+
+/// The offset `K` of the half-lune disks' centres from the edge's midpoint,
+/// in units of `|ab|`: `K = 0.2887 ≥ √(β₀² − 1)/2 ≈ 0.288675` for the 60°
+/// certificate's `β₀ = 1.15471`. So the disk `E` through `a` and `b` with its
+/// centre `K|ab|` to one side contains, on that side, the circle-based
+/// region of `β₀` (circles through `a`, `b` nest on each side): the apex
+/// the certificate rejected, and the open half-lune (angle > 60° there).
+const HALF_LUNE_K: f64 = 0.2887;
+
+/// Relative margin of [`half_lune_disks`]' float test, `2⁻³⁰`.
+const HALF_LUNE_MARGIN: f64 = 1.0 / (1u64 << 30) as f64;
+
+/// A float test that admits every site strictly inside the half-lune disk
+/// `E` on the left of `ab` (if `left`) and on the right (if `right`), and
+/// maybe some sites near them.
+///
+/// With `u = b − a` and `w' = w − a`, the centre is `o = u/2 ± K·u⊥`
+/// (`u⊥ = (−u_y, u_x)`, to the left) and `a` is on the circle, so
+/// `|w' − o|² − |o|² = |w'|² − w'·u ∓ 2K (u × w')`; for both sides the
+/// union is `|w'|² − w'·u − 2K|u × w'|` `< 0`. The test admits when the
+/// float value is below `2⁻³⁰ fl(|u|²)`. *Why no site of `E` is refused:*
+/// for `w ∈ E`, `|w'| < 2R < 1.16|u|`, so every term is below `1.4|u|²`
+/// and the float value (two rounded differences, then about ten roundings
+/// on terms of that size) is within `50u|u|² < 10⁻¹⁴|u|²` of the exact
+/// one, far inside the margin. The triangulation's domain (no set bit
+/// below `2⁻¹⁷⁹`, `|x| < 2¹⁶³`) keeps every square normal: no underflow,
+/// no overflow. Admitting more costs only time.
+#[inline]
+fn half_lune_disks(a: Point, b: Point, left: bool, right: bool) -> impl Fn(Point) -> bool {
+    let (ux, uy) = (b.x - a.x, b.y - a.y);
+    let margin = HALF_LUNE_MARGIN * (ux * ux + uy * uy);
+    let k2 = 2.0 * HALF_LUNE_K;
+    move |w: Point| {
+        let (x, y) = (w.x - a.x, w.y - a.y);
+        let cross = ux * y - uy * x;
+        let side = match (left, right) {
+            (true, false) => cross,
+            (false, true) => -cross,
+            _ => cross.abs(),
+        };
+        x * x + y * y - (x * ux + y * uy) - k2 * side < margin
+    }
+}
 
 pub(crate) struct DiskSearch {
     mark: Vec<u32>,
@@ -122,20 +176,49 @@ impl DiskSearch {
     }
 
     /// Is some site strictly inside the open lune of the Delaunay edge
-    /// `e = a → b`? Complete: the search visits every site of the open disk
-    /// `B(a, |ab|)`, which contains the lune (module docs), walking the
-    /// quad-edge rings directly: a site `w` reached through `v → w` is
-    /// expanded by turning `onext` round `w → v`, so no ring needs a
-    /// per-vertex entry point.
-    pub(crate) fn lune_has_site(&mut self, t: &Triangulation, e: EdgeRef) -> bool {
+    /// `e = a → b`, whose half-lunes are certified empty except on the sides
+    /// flagged `left` (apex `c` of the face left of `e`) and `right` (apex
+    /// `d`), at least one of them? Complete, by the lemma of the module
+    /// docs applied to the open disk `E` through `a` and `b` whose centre
+    /// is `K·|ab|` from the midpoint on that side ([`HALF_LUNE_K`]): the
+    /// uncertified apex is strictly inside `E` (the 60° certificate failed
+    /// there), `E` contains that half-lune, and the sites of an open disk
+    /// that contains a site induce a connected subgraph. So a search from
+    /// the apex over the sites admitted by [`half_lune_disks`] (a superset
+    /// of `E`'s sites; with both sides flagged, of the union of both disks)
+    /// visits every site of the half-lune. The search walks the quad-edge
+    /// rings directly: a site `w` reached through `v → w` is expanded by
+    /// turning `onext` round `w → v`, so no ring needs a per-vertex entry
+    /// point.
+    pub(crate) fn lune_has_site(
+        &mut self,
+        t: &Triangulation,
+        e: EdgeRef,
+        left: bool,
+        right: bool,
+    ) -> bool {
+        debug_assert!(left || right);
         let pts = t.points();
         let (a, b) = (t.org(e).index(), t.dest(e).index());
         let (pa, pb) = (pts[a], pts[b]);
         self.clear_seen();
-        // `b` is on the circle: not in the open disk, never a witness (and
-        // an exact tie would cost the slow path).
+        // `a` and `b` are on the lune's boundary: never witnesses (and an
+        // exact tie would cost the slow path).
         self.first_visit(a as u32);
         self.first_visit(b as u32);
+        self.edges.clear();
+        // The apexes are not in the lune (the Urquhart test ran first).
+        if left {
+            let ca = t.onext(e).sym(); // c → a
+            self.first_visit(t.org(ca).index() as u32);
+            self.edges.push(ca);
+        }
+        if right {
+            let db = t.onext(e.sym()).sym(); // d → b
+            self.first_visit(t.org(db).index() as u32);
+            self.edges.push(db);
+        }
+        let admit = half_lune_disks(pa, pb, left, right);
         // |xw| < |ab|: the float keys decide when certain
         // ([`certainly_shorter`]), else the exact predicate.
         let kab = key(pa, pb);
@@ -149,17 +232,14 @@ impl DiskSearch {
                 compare_distance(x, w, y) == Ordering::Less
             }
         };
-        self.edges.clear();
-        self.edges.push(e);
         while let Some(first) = self.edges.pop() {
             let mut f = first;
             loop {
                 let w = t.dest(f).index();
                 if self.first_visit(w as u32) {
                     let pw = pts[w];
-                    if closer(pa, pw, pb) {
-                        // In B(a, |ab|); a witness iff also |bw| < |ab|.
-                        if closer(pb, pw, pa) {
+                    if admit(pw) {
+                        if closer(pa, pw, pb) && closer(pb, pw, pa) {
                             return true;
                         }
                         self.edges.push(f.sym());

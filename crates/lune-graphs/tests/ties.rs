@@ -58,6 +58,28 @@ fn point_on_the_lune_boundary_is_no_rng_witness() {
 }
 
 #[test]
+fn rng_witness_near_the_lune_tip_beyond_the_apex_circle_is_found() {
+    // ab = (0,0)-(1,0). The left apex c sees ab at 60.48°, just over the
+    // 60° certificate, and is not in the lune (|cb|² ≈ 1.235). The witness w
+    // is in the lune, 0.004 below its tip (0.5, 0.866), outside the circumcircle
+    // of abc (top at y ≈ 0.8577). The search disk through a and b centred
+    // 0.2887 above the midpoint reaches y = 0.86606 and admits w; a centre
+    // 0.285 above (top 0.8605) would miss it. d certifies the right side.
+    let t = tri(&[
+        (0., 0.),
+        (1., 0.),
+        (-0.0746, 0.2831),
+        (0.5, 0.862),
+        (0.5, -2.),
+    ]);
+    assert!(g::gabriel(&t).contains(0, 1));
+    assert!(g::urquhart(&t).contains(0, 1), "no apex is a witness");
+    assert!(!g::rng(&t).contains(0, 1));
+    assert!(!g::proximity_graphs(&t).rng.contains(0, 1));
+    assert!(!g::beta_skeleton(&t, 2.0).unwrap().contains(0, 1));
+}
+
+#[test]
 fn point_on_the_diametral_circle_kills_gabriel_not_open_gabriel() {
     let t = tri(&[(0., 0.), (2., 0.), (1., 1.)]);
     assert!(!g::gabriel(&t).contains(0, 1));
