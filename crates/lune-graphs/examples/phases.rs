@@ -1,9 +1,11 @@
 //! Print the wall time of each graph on `n` uniform points (default 10^6):
 //! `cargo run --release -p lune-graphs --example phases -- 1000000`.
 //! (A quick look; the criterion bench `benches/graphs.rs` is the measurement.)
-//! `... -- N rng` times `rng` five times, `... -- N prox` `proximity_graphs`.
+//! `... -- N rng` (or `emst`, `prox`: `proximity_graphs`) times one graph five times;
+//! with `MORTON=1` the input is first sorted along a Morton curve (input
+//! indices then follow space: what scattered indices cost).
 
-use lune_delaunay::{triangulate, Algorithm, Point};
+use lune_delaunay::{triangulate, Algorithm, Point, Triangulation};
 use std::time::Instant;
 
 /// CPU seconds of this process (user + system), from /proc/self/stat (Linux;
@@ -30,7 +32,18 @@ fn main() {
         s ^= s << 17;
         (s >> 11) as f64 / (1u64 << 53) as f64
     };
-    let pts: Vec<Point> = (0..n).map(|_| Point::new(next(), next())).collect();
+    let mut pts: Vec<Point> = (0..n).map(|_| Point::new(next(), next())).collect();
+    if std::env::var_os("MORTON").is_some() {
+        let m = |p: &Point| {
+            let (x, y) = ((p.x * 65536.0) as u64, (p.y * 65536.0) as u64);
+            let mut k = 0u64;
+            for i in 0..16 {
+                k |= ((x >> i) & 1) << (2 * i) | ((y >> i) & 1) << (2 * i + 1);
+            }
+            k
+        };
+        pts.sort_by_key(m);
+    }
     let (t0, c0) = (Instant::now(), cpu());
     let t = triangulate(&pts, Algorithm::DivideAndConquer).expect("triangulates");
     let (dt, dc) = (t0.elapsed().as_secs_f64(), cpu() - c0);
@@ -51,17 +64,19 @@ fn main() {
         );
         s
     };
-    if std::env::args().nth(2).as_deref() == Some("rng") {
+    // One graph five times (for profiles and repeated timings).
+    let repeat: Option<(&str, fn(&Triangulation) -> usize)> =
+        match std::env::args().nth(2).as_deref() {
+            Some("rng") => Some(("rng", |t| lune_graphs::rng(t).len())),
+            Some("emst") => Some(("emst", |t| lune_graphs::emst(t).len())),
+            Some("prox") => Some(("proximity_graphs", |t| {
+                lune_graphs::proximity_graphs(t).rng.len()
+            })),
+            _ => None,
+        };
+    if let Some((name, f)) = repeat {
         for _ in 0..5 {
-            time("rng", &|| lune_graphs::rng(&t).len());
-        }
-        return;
-    }
-    if std::env::args().nth(2).as_deref() == Some("prox") {
-        for _ in 0..5 {
-            time("proximity_graphs", &|| {
-                lune_graphs::proximity_graphs(&t).rng.len()
-            });
+            time(name, &|| f(&t));
         }
         return;
     }

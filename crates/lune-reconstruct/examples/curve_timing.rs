@@ -11,6 +11,7 @@
 //! ```text
 //! cargo run --release -p lune-reconstruct --example curve_timing -- 1000000
 //! cargo run --profile test -p lune-reconstruct --example curve_timing -- 1000000
+//! cargo run --release -p lune-reconstruct --example curve_timing -- 1000000 noisy  # curve_noisy x3
 //! ```
 use std::time::Instant;
 
@@ -69,16 +70,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .unwrap_or(1_000_000);
     let prep = Shape::named("blob")?.prepare();
     let clean = prep.uniform(n, 0.3, 1)?;
-    let (t, dt, dc) = timed(|| triangulate(&clean.points, Algorithm::DivideAndConquer));
-    let t = t?;
-    let (e, ct, cc) = timed(|| curve(&t));
-    println!(
-        "clean n={n}: delaunay {dt:.3}s [{dc:.2}], curve {ct:.3}s [{cc:.2}] (ratio {:.2} [{:.2}]), {} edges",
-        ct / dt,
-        cc / dc,
-        e.len()
-    );
-    drop(t);
+    let noisy_only = std::env::args().nth(2).as_deref() == Some("noisy");
+    if !noisy_only {
+        let (t, dt, dc) = timed(|| triangulate(&clean.points, Algorithm::DivideAndConquer));
+        let t = t?;
+        let (e, ct, cc) = timed(|| curve(&t));
+        println!(
+            "clean n={n}: delaunay {dt:.3}s [{dc:.2}], curve {ct:.3}s [{cc:.2}] (ratio {:.2} [{:.2}]), {} edges",
+            ct / dt,
+            cc / dc,
+            e.len()
+        );
+        drop(t);
+    }
     // Noisy, in the regime of the noisy sweep (noise comparable to the
     // spacing, not hundreds of spacings): each sample moved along the normal
     // by U(-1, 1) * D * lfs with D * min lfs = half the mean spacing.
@@ -89,6 +93,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         outliers: 0,
     };
     let noisy = prep.noisy(&clean, &noise, 1)?;
+    if noisy_only {
+        // `curve_noisy` alone, three times (for profiles).
+        for _ in 0..3 {
+            let (r, wt, wc) = timed(|| curve_noisy(&noisy.points));
+            let (q, e) = r?;
+            println!(
+                "curve_noisy {wt:.3}s [{wc:.2}] checksum {:016x}",
+                checksum(&q, &e)
+            );
+        }
+        return Ok(());
+    }
     let (t, dt, dc) = timed(|| triangulate(&noisy.points, Algorithm::DivideAndConquer));
     let t = t?;
     let (m, et, ec) = timed(|| lune_graphs::emst(&t));
