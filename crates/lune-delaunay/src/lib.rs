@@ -57,7 +57,7 @@ pub use error::TriangulationError;
 pub use lune_predicates::Point;
 pub use quadedge::EdgeRef;
 pub use triangulation::{FaceId, Triangulation, VertexId, MAX_POINTS};
-pub use voronoi::{BBox, Cell, Voronoi, VoronoiVertex};
+pub use voronoi::{circumcentre, BBox, Cell, Voronoi, VoronoiVertex};
 
 /// Which algorithm builds the triangulation. Both give the identical result.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]

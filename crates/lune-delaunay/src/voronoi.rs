@@ -112,14 +112,27 @@ pub struct Voronoi<'a> {
     centres: Vec<Point>,
 }
 
-/// Circumcentre of the ccw triangle `a, b, c` (an inexact construction).
+/// Circumcentre of the ccw triangle `a, b, c` (an inexact construction):
+/// the Voronoi vertex [`Voronoi::vertex`] gives for that face, bit for bit.
 ///
 /// Computed relative to the lexicographically smallest corner (the triple is
 /// rotated first, which keeps it counter-clockwise), so the rounded result
 /// depends on the three points only, not on which corner the mesh happens
 /// to list first: both triangulation algorithms give bit-identical Voronoi
 /// vertices, and so do the constructions built on them (crust, CR's `clip`).
-pub(crate) fn circumcentre(a: Point, b: Point, c: Point) -> Point {
+///
+/// ```
+/// use lune_delaunay::{circumcentre, triangulate, Algorithm, FaceId, Point};
+/// let pts = [Point::new(0., 0.), Point::new(3., 0.1), Point::new(1., 2.), Point::new(2.5, 2.5)];
+/// let t = triangulate(&pts, Algorithm::default())?;
+/// let v = t.voronoi();
+/// for f in 0..t.num_triangles() {
+///     let [a, b, c] = t.triangle(FaceId::from_index(f)).map(|x| t.point(x));
+///     assert_eq!(circumcentre(a, b, c), v.vertices()[f]);
+/// }
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn circumcentre(a: Point, b: Point, c: Point) -> Point {
     let (a, b, c) = if lexicographic(a, b).is_le() && lexicographic(a, c).is_le() {
         (a, b, c)
     } else if lexicographic(b, c).is_le() {

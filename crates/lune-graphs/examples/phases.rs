@@ -1,7 +1,8 @@
 //! Print the wall time of each graph on `n` uniform points (default 10^6):
 //! `cargo run --release -p lune-graphs --example phases -- 1000000`.
 //! (A quick look; the criterion bench `benches/graphs.rs` is the measurement.)
-//! `... -- N rng` (or `emst`, `prox`: `proximity_graphs`) times one graph five times;
+//! `... -- N rng` (or `emst`, `crust`: the conservative crust, `prox`:
+//! `proximity_graphs`) times one graph five times;
 //! with `MORTON=1` the input is first sorted along a Morton curve (input
 //! indices then follow space: what scattered indices cost).
 
@@ -65,15 +66,18 @@ fn main() {
         s
     };
     // One graph five times (for profiles and repeated timings).
-    let repeat: Option<(&str, fn(&Triangulation) -> usize)> =
-        match std::env::args().nth(2).as_deref() {
-            Some("rng") => Some(("rng", |t| lune_graphs::rng(t).len())),
-            Some("emst") => Some(("emst", |t| lune_graphs::emst(t).len())),
-            Some("prox") => Some(("proximity_graphs", |t| {
-                lune_graphs::proximity_graphs(t).rng.len()
-            })),
-            _ => None,
-        };
+    type Build = fn(&Triangulation) -> usize;
+    let repeat: Option<(&str, Build)> = match std::env::args().nth(2).as_deref() {
+        Some("rng") => Some(("rng", |t| lune_graphs::rng(t).len())),
+        Some("emst") => Some(("emst", |t| lune_graphs::emst(t).len())),
+        Some("crust") => Some(("conservative-crust", |t| {
+            lune_graphs::conservative_crust(t).len()
+        })),
+        Some("prox") => Some(("proximity_graphs", |t| {
+            lune_graphs::proximity_graphs(t).rng.len()
+        })),
+        _ => None,
+    };
     if let Some((name, f)) = repeat {
         for _ in 0..5 {
             time(name, &|| f(&t));

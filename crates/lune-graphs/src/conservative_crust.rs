@@ -5,7 +5,7 @@ use crate::gabriel::is_gabriel;
 use crate::mesh::{Mesh, NO_FACE};
 use crate::search::DiskSearch;
 use crate::Graph;
-use lune_delaunay::{FaceId, Point, Triangulation};
+use lune_delaunay::{circumcentre, FaceId, Point, Triangulation};
 use lune_predicates::{diametral_side, DiskSide};
 
 /// 2^300 (checked in the tests).
@@ -190,15 +190,14 @@ struct Faces {
 
 impl Faces {
     fn new(t: &Triangulation) -> Self {
-        let computed = t.voronoi();
+        // One pass over the faces: the corners once, for the centre (the
+        // Voronoi vertex, bit for bit) and for its error bound.
         let mut flat = Vec::new();
-        let centre = computed
-            .vertices()
-            .iter()
-            .enumerate()
-            .map(|(f, &w)| {
-                let c = voronoi_vertex_in_domain(w)?;
+        let centre = (0..t.num_triangles())
+            .map(|f| {
                 let [a, b, d] = t.triangle(FaceId::from_index(f)).map(|v| t.point(v));
+                let w = circumcentre(a, b, d);
+                let c = voronoi_vertex_in_domain(w)?;
                 let radius2 = key(a, w);
                 let sure = centre_error(a, b, d, w)
                     .is_some_and(|e| FLAT * FLAT * e * e * (1.0 + 1e-12) <= radius2);
