@@ -186,7 +186,7 @@ impl Forest {
 
 /// The open 60° certificate's `β₀`, slightly above `2/√3`, so that
 /// `arcsin(1/β₀) < 60°` (see `docs/graphs.md`, "RNG").
-const SIXTY_DEGREES_BETA: f64 = 1.154_71;
+pub(crate) const SIXTY_DEGREES_BETA: f64 = 1.154_71;
 
 /// `c` is strictly outside the closed diametral disk of `ab` (or absent).
 #[inline]

@@ -42,7 +42,10 @@ use lune_predicates::{compare_distance, lune_side};
 /// O(Σ over candidates of the sites in those disks), i.e. O(n²).
 ///
 /// # Exactness
-/// Exact: [`compare_distance`], [`lune_side`], and the Gabriel test.
+/// Exact: [`compare_distance`], [`lune_side`], the Gabriel test, and the
+/// 60° certificate ([`lune_predicates::beta_circle_side`]). The `f64` disk
+/// test of the search only bounds where the search goes (it admits a
+/// superset of the disk's sites) and decides nothing.
 ///
 /// # Degenerate input
 /// Duplicates merged; collinear input: every path edge is an RNG edge.

@@ -45,8 +45,10 @@ use lune_delaunay::{EdgeRef, Point, Triangulation};
 use lune_predicates::compare_distance;
 
 /// The offset `K` of the half-lune disks' centres from the edge's midpoint,
-/// in units of `|ab|`: `K = 0.2887 ≥ √(β₀² − 1)/2 ≈ 0.288675` for the 60°
-/// certificate's `β₀ = 1.15471`. So the disk `E` through `a` and `b` with its
+/// in units of `|ab|`: `K = 0.2887 ≥ √(β₀² − 1)/2 ≈ 0.2886846` for the 60°
+/// certificate's `β₀ = 1.15471` (the 60° disk's own offset is
+/// `1/(2√3) ≈ 0.2886751`; the unit test `half_lune_offset_covers_the_certificate`
+/// checks `(2K)² ≥ β₀² − 1` exactly). So the disk `E` through `a` and `b` with its
 /// centre `K|ab|` to one side contains, on that side, the circle-based
 /// region of `β₀` (circles through `a`, `b` nest on each side): the apex
 /// the certificate rejected, and the open half-lune (angle > 60° there).
@@ -65,7 +67,7 @@ const HALF_LUNE_MARGIN: f64 = 1.0 / (1u64 << 30) as f64;
 /// union is `|w'|² − w'·u − 2K|u × w'|` `< 0`. The test admits when the
 /// float value is below `2⁻³⁰ fl(|u|²)`. *Why no site of `E` is refused:*
 /// for `w ∈ E`, `|w'| < 2R < 1.16|u|`, so every term is below `1.4|u|²`
-/// and the float value (two rounded differences, then about ten roundings
+/// and the float value (four rounded differences `w − a`, `b − a`, then about ten roundings
 /// on terms of that size) is within `50u|u|² < 10⁻¹⁴|u|²` of the exact
 /// one, far inside the margin. The triangulation's domain (no set bit
 /// below `2⁻¹⁷⁹`, `|x| < 2¹⁶³`) keeps every square normal: no underflow,
@@ -288,5 +290,29 @@ impl DiskSearch {
             }
         }
         false
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::HALF_LUNE_K;
+    use num_rational::BigRational;
+
+    #[test]
+    fn half_lune_offset_covers_the_certificate() {
+        // The disk through a and b with centre K|ab| from the midpoint has
+        // radius² = (1/4 + K²)|ab|²; it contains the certificate's circle of
+        // β₀ (radius β₀|ab|/2) on that side iff K ≥ √(β₀² − 1)/2, i.e.
+        // (2K)² ≥ β₀² − 1, exactly in the f64 values used.
+        let q = |x: f64| BigRational::from_float(x).expect("finite");
+        let (k, beta) = (q(HALF_LUNE_K), q(crate::fused::SIXTY_DEGREES_BETA));
+        let one = BigRational::from_integer(1.into());
+        let two = BigRational::from_integer(2.into());
+        assert!(&(&two * &k) * &(&two * &k) >= &(&beta * &beta) - &one);
+        // And the certificate's β₀ really certifies less than 60°: β₀ > 2/√3.
+        assert!(
+            &(&beta * &beta) * BigRational::from_integer(3.into())
+                > BigRational::from_integer(4.into())
+        );
     }
 }

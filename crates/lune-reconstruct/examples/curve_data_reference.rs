@@ -7,7 +7,9 @@
 //! penalised by the first score for moving points off the noisy polygon;
 //! the second says how close it comes to the curve. The "noisy polygon"
 //! column is the first against the second: how far the truth of the first
-//! score lies from the curve.
+//! score lies from the curve; the "clean eps 0.3" rows give the same for the
+//! clean file at the noisy files' eps, another sampling of the same curve
+//! (the reference's own resolution).
 //!
 //! ```text
 //! cargo run --release -p lune-reconstruct --example curve_data_reference [-- DIR]
@@ -29,7 +31,7 @@ fn read(path: &PathBuf) -> Result<(Vec<Point>, Vec<Edge>), Box<dyn std::error::E
     Ok((c.points, e))
 }
 
-/// Hausdorff distance over the reference's bounding-box diagonal, in %.
+/// Hausdorff distance over the bounding-box diagonal of the second polyline (`rp`, `re`), in %.
 fn h(pts: &[Point], edges: &[Edge], rp: &[Point], re: &[Edge]) -> String {
     distances(pts, edges, rp, re).map_or("-".into(), |d| format!("{:.2}", 100.0 * d.hausdorff))
 }
@@ -47,6 +49,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("|---|---|---|---|---|---|");
     for (name, eps) in [("Fishi", "0.1"), ("hnn_bunny", "0.2"), ("simple", "0.2")] {
         let (rp, re) = read(&dir.join(format!("clean/{name}_eps{eps}.ply")))?;
+        // How well two clean samplings agree: the reference's own resolution.
+        let (sp, se) = read(&dir.join(format!("clean/{name}_eps0.3.ply")))?;
+        println!(
+            "| {name} clean eps 0.3 | {} | | | | |",
+            h(&sp, &se, &rp, &re)
+        );
         for d in ["0.05", "0.1", "0.2", "0.33"] {
             let (np, ne) = read(&dir.join(format!("noisy/{name}_eps0.3_noise{d}.ply")))?;
             // As the experiment runner's `crwn-finite` column.
@@ -58,7 +66,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 Ok(o) => (o.filtered.points, o.cr.edges),
                 Err(_) => (Vec::new(), Vec::new()),
             };
-            let (lp, le) = curve_noisy(&np)?;
+            // As the experiment runner: a failure scores as an empty output.
+            let (lp, le) = curve_noisy(&np).unwrap_or_default();
             println!(
                 "| {name} D {d} | {} | {} | {} | {} | {} |",
                 h(&np, &ne, &rp, &re),
