@@ -23,11 +23,11 @@
 //! The issues' targets: CR <= 2x and CRWN <= 5x the Delaunay time; `curve`
 //! and `curve_noisy` (less its triangulation) <= 2x at 10^6 points.
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use lune_delaunay::{triangulate, Algorithm};
+use lune_delaunay::{triangulate, Algorithm, Point};
 use lune_reconstruct::cr::{cr, HullPolicy};
 use lune_reconstruct::crwn::{crwn, CrwnParams};
 use lune_reconstruct::curve::{curve, curve_noisy};
-use lune_reconstruct::sample::{Noise, NoiseKind, Shape};
+use lune_reconstruct::sample::{Noise, NoiseKind, Prepared, Shape};
 
 fn clean(c: &mut Criterion) {
     let prep = Shape::named("blob").expect("catalog shape").prepare();
@@ -50,22 +50,26 @@ fn clean(c: &mut Criterion) {
     g.finish();
 }
 
+/// `n` samples of the prepared shape (spacing jitter `jitter`), moved by `noise`.
+fn noisy_sample(prep: &Prepared, n: usize, jitter: f64, noise: &Noise) -> Vec<Point> {
+    let r = prep.uniform(n, jitter, lune_benches::SEED).expect("sample");
+    prep.noisy(&r, noise, lune_benches::SEED)
+        .expect("noise")
+        .points
+}
+
 fn curve_noisy_sweep_regime(c: &mut Criterion) {
     let prep = Shape::named("blob").expect("catalog shape").prepare();
     let mut g = c.benchmark_group("reconstruct/curve-noisy");
     g.sample_size(10);
     for n in lune_benches::sizes() {
-        let r = prep.uniform(n, 0.3, lune_benches::SEED).expect("sample");
         let noise = Noise {
             factor: 0.5 * prep.length() / n as f64 / prep.min_lfs(),
             per_sample: 1,
             kind: NoiseKind::Normal,
             outliers: 0,
         };
-        let pts = prep
-            .noisy(&r, &noise, lune_benches::SEED)
-            .expect("noise")
-            .points;
+        let pts = noisy_sample(&prep, n, 0.3, &noise);
         g.bench_with_input(BenchmarkId::new("delaunay", n), &pts, |b, p| {
             b.iter(|| triangulate(p, Algorithm::DivideAndConquer).expect("valid"))
         });
@@ -81,19 +85,13 @@ fn noisy(c: &mut Criterion) {
     let mut g = c.benchmark_group("reconstruct/noisy");
     g.sample_size(10);
     for n in lune_benches::sizes() {
-        let r = prep
-            .uniform(n / 3, 0.0, lune_benches::SEED)
-            .expect("sample");
         let noise = Noise {
             factor: 0.02,
             per_sample: 3,
             kind: NoiseKind::Disk,
             outliers: 0,
         };
-        let pts = prep
-            .noisy(&r, &noise, lune_benches::SEED)
-            .expect("noise")
-            .points;
+        let pts = noisy_sample(&prep, n / 3, 0.0, &noise);
         g.bench_with_input(BenchmarkId::new("delaunay", n), &pts, |b, p| {
             b.iter(|| triangulate(p, Algorithm::DivideAndConquer).expect("valid"))
         });
