@@ -13,7 +13,7 @@ use lune_delaunay::Algorithm;
 use lune_graphs::{GraphError, GraphKind};
 use lune_predicates::domain::{MAX_BETA, MAX_DEGREE};
 use lune_predicates::Point;
-use lune_reconstruct::{cr, crwn, CrwnError, CrwnParams, HullPolicy};
+use lune_reconstruct::{cr, crwn_on, CrwnError, CrwnParams, HullPolicy};
 
 use crate::error::CliError;
 use crate::input::Source;
@@ -265,7 +265,7 @@ pub fn compute(kind: Kind, tri: &Triangulated, args: &GraphArgs) -> Result<Graph
         Kind::Curve => usize_pairs(&lune_reconstruct::curve::curve(t)),
         Kind::CurveNoisy => {
             let (p, e) =
-                lune_reconstruct::curve::curve_noisy(t.points()).map_err(|e| CliError::Points {
+                lune_reconstruct::curve::curve_noisy_on(t).map_err(|e| CliError::Points {
                     message: format!("{kind}: {e}"),
                     line: None,
                 })?;
@@ -284,7 +284,7 @@ pub fn compute(kind: Kind, tri: &Triangulated, args: &GraphArgs) -> Result<Graph
                 radius: args.radius.map(|r| tri.to_internal(r)),
                 ..CrwnParams::default()
             };
-            let out = crwn(t.points(), &params).map_err(|e| match e {
+            let out = crwn_on(t, &params).map_err(|e| match e {
                 CrwnError::BadRadius(_) => CliError::Usage(e.to_string()),
                 e => CliError::Points {
                     message: format!("{kind}: {e}"),

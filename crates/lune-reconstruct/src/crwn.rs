@@ -272,12 +272,34 @@ pub fn crwn(points: &[Point], params: &CrwnParams) -> Result<CrwnOutput, CrwnErr
     Ok(CrwnOutput { filtered, cr })
 }
 
+/// [`crwn`] of a triangulation's points, on that triangulation (for a caller
+/// that has already triangulated them, as `lune graph` has: it saves the
+/// filter's triangulation of the input). On the divide and conquer's
+/// triangulation the result is [`crwn`]'s, bit for bit. The filter reads the
+/// triangulation only through the vertex set and [`rho`], an `f64`
+/// construction over the Voronoi vertices: on another triangulation of
+/// cocircular points its last bits, and so the prune radius, can differ.
+///
+/// # Errors
+/// As [`crwn`] (`S'` is triangulated for CR).
+pub fn crwn_on(t: &Triangulation, params: &CrwnParams) -> Result<CrwnOutput, CrwnError> {
+    check_radius(params)?;
+    let filtered = walk(t, params, false)?;
+    let cr = cr_points(&filtered.points, params.hull)?;
+    Ok(CrwnOutput { filtered, cr })
+}
+
 /// The filter alone (steps 1–7), with the 2-d-tree walk.
 ///
 /// # Errors
 /// As [`crwn`].
 pub fn crwn_filter(points: &[Point], params: &CrwnParams) -> Result<Filtered, CrwnError> {
-    walk(points, params, false)
+    check_radius(params)?;
+    walk(
+        &triangulate(points, Algorithm::DivideAndConquer)?,
+        params,
+        false,
+    )
 }
 
 /// The same filter with linear scans for "inside" and "nearest remaining"
@@ -286,17 +308,27 @@ pub fn crwn_filter(points: &[Point], params: &CrwnParams) -> Result<Filtered, Cr
 /// # Errors
 /// As [`crwn`].
 pub fn crwn_naive(points: &[Point], params: &CrwnParams) -> Result<Filtered, CrwnError> {
-    walk(points, params, true)
+    check_radius(params)?;
+    walk(
+        &triangulate(points, Algorithm::DivideAndConquer)?,
+        params,
+        true,
+    )
 }
 
-fn walk(points: &[Point], params: &CrwnParams, naive: bool) -> Result<Filtered, CrwnError> {
-    if let Some(r) = params.radius {
-        if !(r.is_finite() && r > 0.0) {
-            return Err(CrwnError::BadRadius(r));
-        }
+/// [`CrwnError::BadRadius`] for an override that is not finite and positive
+/// (checked before the points are triangulated).
+fn check_radius(params: &CrwnParams) -> Result<(), CrwnError> {
+    match params.radius {
+        Some(r) if !(r.is_finite() && r > 0.0) => Err(CrwnError::BadRadius(r)),
+        _ => Ok(()),
     }
-    let t = triangulate(points, Algorithm::DivideAndConquer)?;
-    let rho = rho(&t, params.hull);
+}
+
+/// The filter on the triangulation `t` of its points (steps 1–7).
+fn walk(t: &Triangulation, params: &CrwnParams, naive: bool) -> Result<Filtered, CrwnError> {
+    let points = t.points();
+    let rho = rho(t, params.hull);
     let ids: Vec<usize> = t.vertices().map(|v| v.index()).collect();
     let radius = match (params.radius, rho) {
         (Some(r), _) => r,
@@ -1059,6 +1091,44 @@ mod tests {
         .unwrap();
         assert_eq!(f.circles[1].choice, Choice::Nothing);
         assert_eq!(f.points.len(), 1);
+    }
+
+    #[test]
+    fn crwn_on_a_triangulation_equals_crwn_of_its_points() {
+        // `crwn_on` skips the filter's triangulation of the input: the same
+        // output on noisy circles (each hull policy, the default and an
+        // override radius), a grid-snapped sample and one with duplicates;
+        // a bad radius is refused as by `crwn`.
+        let mut inputs: Vec<Vec<Point>> = (0..4).map(|s| noisy_circle(80, 3, 0.1, s)).collect();
+        inputs.push(
+            noisy_circle(60, 2, 0.1, 9)
+                .iter()
+                .map(|p| Point::new((p.x * 32.0).round() / 32.0, (p.y * 32.0).round() / 32.0))
+                .collect(),
+        );
+        let mut dup = inputs[0].clone();
+        dup.extend_from_slice(&inputs[0][..7]);
+        inputs.push(dup);
+        for (k, pts) in inputs.iter().enumerate() {
+            let t = triangulate(pts, Algorithm::DivideAndConquer).unwrap();
+            for hull in [HullPolicy::Finite, HullPolicy::Infinite, HullPolicy::Clip] {
+                for radius in [None, Some(0.05)] {
+                    let params = CrwnParams {
+                        hull,
+                        radius,
+                        ..CrwnParams::default()
+                    };
+                    let whole = crwn(pts, &params).unwrap();
+                    assert!(!whole.cr.edges.is_empty(), "input {k}");
+                    assert_eq!(crwn_on(&t, &params).unwrap(), whole, "input {k} {hull:?}");
+                }
+            }
+            let bad = CrwnParams {
+                radius: Some(f64::NAN),
+                ..CrwnParams::default()
+            };
+            assert!(matches!(crwn_on(&t, &bad), Err(CrwnError::BadRadius(_))));
+        }
     }
 
     #[test]

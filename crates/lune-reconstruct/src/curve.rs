@@ -996,7 +996,39 @@ pub fn curve_noisy(points: &[Point]) -> Result<(Vec<Point>, Vec<Edge>), CurveErr
     }
     let t = triangulate(points, Algorithm::DivideAndConquer)
         .map_err(|e| CurveError::Triangulation(e.to_string()))?;
-    let (d, group) = denoise_groups(&t);
+    curve_noisy_on(&t)
+}
+
+/// [`curve_noisy`] of a triangulation's points, on that triangulation (for a
+/// caller that has already triangulated them, as `lune graph` and the
+/// experiment runner have: it saves the first triangulation). On a
+/// triangulation by divide and conquer the result is [`curve_noisy`]'s, bit
+/// for bit; on another triangulation of the same points it can differ only
+/// where the EMST of [`denoise`] breaks a tie of exactly equal lengths
+/// differently.
+///
+/// # Errors
+/// As [`curve_points`] (the kept points are triangulated again).
+///
+/// # Example
+/// ```
+/// use lune_delaunay::{triangulate, Algorithm, Point};
+/// use lune_reconstruct::curve::{curve_noisy, curve_noisy_on};
+/// let pts: Vec<Point> = (0..40)
+///     .map(|i| {
+///         let (a, r) = (i as f64 * std::f64::consts::TAU / 40.0, 1.0 + 0.02 * f64::from(i % 3));
+///         Point::new(r * a.cos(), r * a.sin())
+///     })
+///     .collect();
+/// let t = triangulate(&pts, Algorithm::DivideAndConquer)?;
+/// assert_eq!(curve_noisy_on(&t)?, curve_noisy(&pts)?);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn curve_noisy_on(t: &Triangulation) -> Result<(Vec<Point>, Vec<Edge>), CurveError> {
+    if t.points().is_empty() {
+        return Ok((Vec::new(), Vec::new()));
+    }
+    let (d, group) = denoise_groups(t);
     let edges = curve_points(&d.points)?;
     let n = d.points.len();
     let input = t.points();

@@ -19,7 +19,7 @@ use lune_delaunay::{triangulate, Algorithm as DtAlgorithm, Triangulation};
 use lune_predicates::Point;
 
 use crate::cr::{cr, HullPolicy};
-use crate::crwn::{crwn, CrwnParams};
+use crate::crwn::{crwn_on, CrwnParams};
 use crate::metrics::{self, Evaluation};
 use crate::sample::{Edge, Noise, NoiseKind, SampleError, Shape};
 
@@ -169,8 +169,8 @@ fn run_algo(algo: Algo, t: &Triangulation, pts: &[Point]) -> (Vec<Point>, Vec<Ed
     };
     let (p, e) = match algo {
         Algo::Cr(h) => (pts.to_vec(), cr(t, h).edges),
-        Algo::Crwn(h) => match crwn(
-            pts,
+        Algo::Crwn(h) => match crwn_on(
+            t,
             &CrwnParams {
                 hull: h,
                 ..CrwnParams::default()
@@ -188,7 +188,7 @@ fn run_algo(algo: Algo, t: &Triangulation, pts: &[Point]) -> (Vec<Point>, Vec<Ed
         Algo::Rng => (pts.to_vec(), conv(&lune_graphs::rng(t))),
         Algo::Gabriel => (pts.to_vec(), conv(&lune_graphs::gabriel(t))),
         Algo::Curve => (pts.to_vec(), crate::curve::curve(t)),
-        Algo::CurveNoisy => crate::curve::curve_noisy(pts).unwrap_or_default(),
+        Algo::CurveNoisy => crate::curve::curve_noisy_on(t).unwrap_or_default(),
     };
     (p, e, start.elapsed().as_secs_f64())
 }

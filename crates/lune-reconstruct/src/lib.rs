@@ -18,6 +18,8 @@ mod smooth;
 mod tips;
 
 pub use cr::{cr, cr_points, CrError, CrOutput, DeletedEdge, HullPolicy};
-pub use crwn::{crwn, crwn_filter, CrwnError, CrwnOutput, CrwnParams, Filtered, PruneCircle};
-pub use curve::{curve, curve_noisy, curve_points, CurveError};
+pub use crwn::{
+    crwn, crwn_filter, crwn_on, CrwnError, CrwnOutput, CrwnParams, Filtered, PruneCircle,
+};
+pub use curve::{curve, curve_noisy, curve_noisy_on, curve_points, CurveError};
 pub use sample::{Edge, Noise, NoiseKind, Prepared, Sample, SampleError, Shape};

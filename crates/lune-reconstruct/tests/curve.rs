@@ -9,7 +9,7 @@ use core::cmp::Ordering;
 use lune_delaunay::{triangulate, Algorithm, Point, VertexId};
 use lune_oracle::predicates::{dist2_q, dot_q, point_q, sign, PointQ};
 use lune_reconstruct::curve::{
-    curve, curve_noisy, curve_points, denoise, CORNER_RATIO, MATCH_RATIO, RATIO,
+    curve, curve_noisy, curve_noisy_on, curve_points, denoise, CORNER_RATIO, MATCH_RATIO, RATIO,
 };
 use lune_reconstruct::metrics::{graph_shape, normalize};
 use lune_reconstruct::{Noise, NoiseKind, Shape};
@@ -790,4 +790,42 @@ proptest! {
             prop_assert_eq!(c, curve_points(&d.points).unwrap());
         }
     }
+}
+
+#[test]
+fn curve_noisy_on_a_triangulation_equals_curve_noisy_of_its_points() {
+    // `curve_noisy_on` skips the first triangulation; on the divide and
+    // conquer's triangulation it is `curve_noisy` bit for bit (noisy blobs,
+    // thesis-style clusters, outliers, a grid-snapped sample with many
+    // equal lengths, duplicates). On Bowyer–Watson's triangulation of points
+    // in general position (no exactly equal lengths) it is the same too.
+    let mut inputs = Vec::new();
+    for seed in 0..3 {
+        inputs.push(noisy("blob", 0.2, 0.05, 1, NoiseKind::Normal, seed).points);
+        inputs.push(noisy("two-circles", 0.3, 0.1, 3, NoiseKind::Disk, seed).points);
+    }
+    let grid: Vec<Point> = noisy("circle", 0.2, 0.1, 2, NoiseKind::Disk, 7)
+        .points
+        .iter()
+        .map(|p| Point::new((p.x * 64.0).round() / 64.0, (p.y * 64.0).round() / 64.0))
+        .collect();
+    let mut dup = inputs[0].clone();
+    dup.extend_from_slice(&inputs[0][..10]);
+    for (k, p) in inputs.iter().chain([&grid, &dup]).enumerate() {
+        let t = triangulate(p, Algorithm::DivideAndConquer).unwrap();
+        let whole = curve_noisy(p).unwrap();
+        assert!(!whole.1.is_empty(), "input {k}");
+        assert_eq!(curve_noisy_on(&t).unwrap(), whole, "input {k}");
+        if k < inputs.len() {
+            let bw = triangulate(p, Algorithm::BowyerWatson).unwrap();
+            assert_eq!(
+                curve_noisy_on(&bw).unwrap(),
+                whole,
+                "input {k}, Bowyer-Watson"
+            );
+        }
+    }
+    // No points: nothing, as `curve_noisy(&[])`.
+    let t = triangulate(&[], Algorithm::DivideAndConquer).unwrap();
+    assert_eq!(curve_noisy_on(&t), Ok((vec![], vec![])));
 }
