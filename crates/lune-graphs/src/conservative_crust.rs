@@ -5,7 +5,7 @@ use crate::gabriel::is_gabriel;
 use crate::mesh::{Mesh, NO_FACE};
 use crate::search::DiskSearch;
 use crate::Graph;
-use lune_delaunay::{circumcentre, FaceId, Point, Triangulation};
+use lune_delaunay::{circumcentre, Point, Triangulation};
 use lune_predicates::{diametral_side, DiskSide};
 
 /// 2^300 (checked in the tests).
@@ -101,7 +101,7 @@ fn voronoi_vertex_in_domain(c: Point) -> Option<Point> {
 /// ```
 pub fn conservative_crust(t: &Triangulation) -> Graph {
     let m = Mesh::new(t);
-    let faces = Faces::new(t);
+    let faces = Faces::new(&m, t.num_triangles());
     let mut search = DiskSearch::new(m.n());
     // Per face: the last edge (a stamp) whose search tested its circumcentre
     // (a face has up to three corners in the disk; it is tested once).
@@ -189,24 +189,39 @@ struct Faces {
 }
 
 impl Faces {
-    fn new(t: &Triangulation) -> Self {
-        // One pass over the faces: the corners once, for the centre (the
-        // Voronoi vertex, bit for bit) and for its error bound.
+    /// One pass over the mesh's rings in local (spatially coherent) order:
+    /// each triangle is met at its three corners and computed at the corner
+    /// with the smallest local id, from the mesh's own copy of the points
+    /// (reading them through the triangulation's face list would load each
+    /// corner at a scattered input index). The corners come in
+    /// counter-clockwise order from some corner, so the centre is
+    /// `Voronoi::vertex`'s bit for bit (`circumcentre` starts from the
+    /// lexicographically smallest corner and keeps the cyclic order); the
+    /// error bound holds from any corner.
+    fn new(m: &Mesh, num_faces: usize) -> Self {
         let mut flat = Vec::new();
-        let centre = (0..t.num_triangles())
-            .map(|f| {
-                let [a, b, d] = t.triangle(FaceId::from_index(f)).map(|v| t.point(v));
-                let w = circumcentre(a, b, d);
-                let c = voronoi_vertex_in_domain(w)?;
-                let radius2 = key(a, w);
-                let sure = centre_error(a, b, d, w)
+        let mut centre = vec![None; num_faces];
+        for a in 0..m.n() as u32 {
+            for s in m.range(a) {
+                let f = m.face[s];
+                let (b, d) = (m.nbr[s], m.nbr[m.next(a, s)]);
+                if f == NO_FACE || b < a || d < a {
+                    continue;
+                }
+                let (pa, pb, pd) = (m.pt(a), m.pt(b), m.pt(d));
+                let w = circumcentre(pa, pb, pd);
+                let Some(c) = voronoi_vertex_in_domain(w) else {
+                    continue;
+                };
+                let radius2 = key(pa, w);
+                let sure = centre_error(pa, pb, pd, w)
                     .is_some_and(|e| FLAT * FLAT * e * e * (1.0 + 1e-12) <= radius2);
                 if !sure {
                     flat.push(c);
                 }
-                Some(c)
-            })
-            .collect();
+                centre[f as usize] = Some(c);
+            }
+        }
         flat.sort_unstable_by(|p, q| p.x.total_cmp(&q.x));
         Faces { centre, flat }
     }
@@ -388,9 +403,14 @@ mod tests {
             let Ok(t) = triangulate(&pts, Algorithm::DivideAndConquer) else {
                 continue;
             };
-            let faces = super::Faces::new(&t);
-            // Not flat: the same criterion as `Faces::new`, per face.
+            let faces = super::Faces::new(&crate::mesh::Mesh::new(&t), t.num_triangles());
             let computed = t.voronoi();
+            // The centres read through the mesh are the Voronoi vertices,
+            // bit for bit (made safe the same way).
+            for (f, &w) in computed.vertices().iter().enumerate() {
+                assert_eq!(faces.centre[f], voronoi_vertex_in_domain(w), "face {f}");
+            }
+            // Not flat: the same criterion as `Faces::new`, per face.
             let sure: Vec<bool> = computed
                 .vertices()
                 .iter()

@@ -11,7 +11,7 @@
 //! - the triangle on its RIGHT is `(a, nbr[prev(a, s)], b)` if
 //!   `face[prev(a, s)] != NO_FACE`.
 
-use lune_delaunay::{Triangulation, VertexId};
+use lune_delaunay::{EdgeRef, Triangulation, VertexId};
 use lune_predicates::Point;
 
 /// No triangle on this side (the outer face).
@@ -39,14 +39,20 @@ impl Mesh {
         let n_in = input.len();
         let mut local = vec![u32::MAX; n_in];
         let mut global: Vec<u32> = Vec::with_capacity(t.num_vertices());
+        // "Seen" as one bit per input index (n/8 bytes, cache-resident where
+        // `local` is not): `local` is then written once per vertex.
+        let mut seen = vec![0u64; n_in.div_ceil(64)];
         for e in t.edge_refs() {
             for v in [t.org(e).index(), t.dest(e).index()] {
-                if local[v] == u32::MAX {
+                let (word, bit) = (v / 64, 1u64 << (v % 64));
+                if seen[word] & bit == 0 {
+                    seen[word] |= bit;
                     local[v] = global.len() as u32;
                     global.push(v as u32);
                 }
             }
         }
+        drop(seen);
         let mut is_vertex = vec![false; n_in];
         for v in t.vertices() {
             is_vertex[v.index()] = true;
@@ -55,20 +61,37 @@ impl Mesh {
                 global.push(v.index() as u32);
             }
         }
-        let nv = global.len();
-        let mut off = Vec::with_capacity(nv + 1);
+        // The rest in separate passes, each a loop of independent loads: the
+        // points and the ring starts are read at scattered input indices,
+        // and loads that do not wait for one another are in flight together
+        // (interleaved with the ring walks they would queue behind them).
+        let points: Vec<Point> = global.iter().map(|&g| input[g as usize]).collect();
+        let start: Vec<Option<EdgeRef>> = global
+            .iter()
+            .map(|&g| t.out_edges(VertexId::from_index(g as usize)).next())
+            .collect();
+        // The rings, counter-clockwise from each vertex's `out_edges` start,
+        // with input indices, then relabelled.
+        let mut off = Vec::with_capacity(global.len() + 1);
         let mut nbr = Vec::with_capacity(2 * t.num_edges());
         let mut face = Vec::with_capacity(2 * t.num_edges());
-        let mut points = Vec::with_capacity(nv);
-        for &g in &global {
+        for s in start {
             off.push(nbr.len() as u32);
-            points.push(input[g as usize]);
-            for e in t.out_edges(VertexId::from_index(g as usize)) {
-                nbr.push(local[t.dest(e).index()]);
+            let Some(s) = s else { continue };
+            let mut e = s;
+            loop {
+                nbr.push(t.dest(e).index() as u32);
                 face.push(t.left_face(e).map_or(NO_FACE, |f| f.index() as u32));
+                e = t.onext(e);
+                if e == s {
+                    break;
+                }
             }
         }
         off.push(nbr.len() as u32);
+        for v in &mut nbr {
+            *v = local[*v as usize];
+        }
         Mesh {
             points,
             off,
