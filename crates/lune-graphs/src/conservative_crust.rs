@@ -410,7 +410,10 @@ mod tests {
             for (f, &w) in computed.vertices().iter().enumerate() {
                 assert_eq!(faces.centre[f], voronoi_vertex_in_domain(w), "face {f}");
             }
-            // Not flat: the same criterion as `Faces::new`, per face.
+            // Not flat: `Faces::new`'s criterion, with the bound taken from
+            // `t.triangle`'s first corner (`Faces::new` takes it from the
+            // corner with the smallest local id; the bound is valid from any
+            // corner, and the lemma holds for any valid bound).
             let sure: Vec<bool> = computed
                 .vertices()
                 .iter()

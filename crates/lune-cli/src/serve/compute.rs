@@ -317,7 +317,7 @@ fn layer_out(
                 radius: req.radius,
                 ..CrwnParams::default()
             };
-            let out = lune_reconstruct::crwn(points, &params).map_err(|e| e.to_string())?;
+            let out = lune_reconstruct::crwn_on(tri, &params).map_err(|e| e.to_string())?;
             let f = &out.filtered;
             let circles: Vec<Value> = f
                 .circles
