@@ -267,9 +267,8 @@ pub fn rho(t: &Triangulation, hull: HullPolicy) -> Option<f64> {
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn crwn(points: &[Point], params: &CrwnParams) -> Result<CrwnOutput, CrwnError> {
-    let filtered = crwn_filter(points, params)?;
-    let cr = cr_points(&filtered.points, params.hull)?;
-    Ok(CrwnOutput { filtered, cr })
+    check_radius(params)?;
+    crwn_on(&triangulate(points, Algorithm::DivideAndConquer)?, params)
 }
 
 /// [`crwn`] of a triangulation's points, on that triangulation (for a caller
@@ -1096,7 +1095,7 @@ mod tests {
     #[test]
     fn crwn_on_a_triangulation_equals_crwn_of_its_points() {
         // `crwn_on` skips the filter's triangulation of the input: the same
-        // output on noisy circles (each hull policy, the default and an
+        // output as the filter then CR (and `crwn`) on noisy circles (each hull policy, the default and an
         // override radius), a grid-snapped sample and one with duplicates;
         // a bad radius is refused as by `crwn`.
         let mut inputs: Vec<Vec<Point>> = (0..4).map(|s| noisy_circle(80, 3, 0.1, s)).collect();
@@ -1118,7 +1117,11 @@ mod tests {
                         radius,
                         ..CrwnParams::default()
                     };
-                    let whole = crwn(pts, &params).unwrap();
+                    // The definition: the filter, then CR on its points.
+                    let filtered = crwn_filter(pts, &params).unwrap();
+                    let cr = cr_points(&filtered.points, hull).unwrap();
+                    let whole = CrwnOutput { filtered, cr };
+                    assert_eq!(crwn(pts, &params).unwrap(), whole, "input {k} {hull:?}");
                     assert!(!whole.cr.edges.is_empty(), "input {k}");
                     assert_eq!(crwn_on(&t, &params).unwrap(), whole, "input {k} {hull:?}");
                 }
