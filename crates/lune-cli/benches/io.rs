@@ -5,8 +5,8 @@
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use lune_cli::input::parse_points;
-use lune_cli::output::write_triangulation_json;
+use lune_io::json::write_triangulation_json;
+use lune_io::points::parse_points;
 use lune_predicates::Point;
 
 /// Seeded uniform points in the unit square (xorshift64*, fixed seed).

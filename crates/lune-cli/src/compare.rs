@@ -23,9 +23,9 @@ use serde_json::json;
 
 use crate::error::CliError;
 use crate::graph::{compute, GraphArgs, GraphFormat, Hull, Kind};
-use crate::input::Source;
 use crate::pipeline::{load, report_duplicates, triangulate_loaded, with_stdout, Triangulated};
-use crate::svg::{Figure, Style};
+use lune_io::points::Source;
+use lune_io::svg::{Figure, Style};
 
 /// The graphs `lune compare` draws when `--graphs` is not given.
 pub const DEFAULT_GRAPHS: &str = "delaunay,gabriel,rng,beta=1.7,nng,emst,crust,nn-crust,cr";

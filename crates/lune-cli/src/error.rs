@@ -9,7 +9,7 @@
 use std::fmt;
 use std::io;
 
-use crate::input::{InputError, ReadError};
+use lune_io::points::{InputError, ReadError};
 
 /// Exit status of a usage error or bad input.
 pub const EXIT_BAD_INPUT: i32 = 2;

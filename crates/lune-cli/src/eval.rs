@@ -30,8 +30,8 @@ use lune_reconstruct::metrics::{evaluate, normalize, Evaluation, GraphShape};
 use lune_reconstruct::Edge;
 
 use crate::error::CliError;
-use crate::input::{parse_points, Source};
 use crate::pipeline::with_stdout;
+use lune_io::points::{parse_points, Source};
 
 /// Extra help for `lune eval --help`.
 pub const AFTER_HELP: &str = "\
@@ -176,7 +176,7 @@ pub fn parse_graph_json(file: &str, text: &str) -> Result<(Vec<Point>, Vec<Edge>
 }
 
 fn read_ply(file: &str, text: &str) -> Result<(Vec<Point>, Vec<Edge>), CliError> {
-    let c = lune_reconstruct::ply::read(text).map_err(|e| {
+    let c = lune_io::ply::read(text).map_err(|e| {
         bad(
             file,
             (e.line > 0).then_some(e.line),

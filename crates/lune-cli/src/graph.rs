@@ -16,12 +16,12 @@ use lune_predicates::Point;
 use lune_reconstruct::{cr, crwn_on, CrwnError, CrwnParams, HullPolicy};
 
 use crate::error::CliError;
-use crate::input::Source;
-use crate::output::{write_edges, write_graph_json, Stats};
 use crate::pipeline::{
     load, report_duplicates, stderr_line, triangulate_loaded, with_stdout, Triangulated,
 };
-use crate::svg::{Figure, Style};
+use lune_io::json::{write_edges, write_graph_json, Stats};
+use lune_io::points::Source;
+use lune_io::svg::{Figure, Style};
 
 /// Extra help for `lune graph --help`.
 pub const AFTER_HELP: &str = "\

@@ -1,6 +1,6 @@
-//! The `lune` command line, as a library: the point parser ([`input`]), the output formats
-//! ([`output`], [`svg`]), the shared pipeline ([`pipeline`]) and the commands
-//! ([`triangulate`], [`graph`]). The binary (`src/main.rs`) only holds the argument grammar.
+//! The `lune` command line, as a library: the shared pipeline ([`pipeline`]) and the commands
+//! ([`triangulate`], [`graph`], ...). The file formats are `lune-io`'s. The binary
+//! (`src/main.rs`) only holds the argument grammar.
 //!
 //! The behaviour is fixed by `shared/CLI-CONTRACT.md`; `docs/cli.md` documents it for users.
 #![forbid(unsafe_code)]
@@ -13,10 +13,7 @@ pub mod error;
 pub mod eval;
 pub mod experiment;
 pub mod graph;
-pub mod input;
-pub mod output;
 pub mod pipeline;
 pub mod sample;
 pub mod serve;
-pub mod svg;
 pub mod triangulate;

@@ -20,7 +20,7 @@ use lune_predicates::domain::{exponents, highest_exponent, lowest_exponent, MAX_
 use lune_predicates::Point;
 
 use crate::error::CliError;
-use crate::input::{line_of_point, parse_points, Source};
+use lune_io::points::{line_of_point, parse_points, Source};
 
 /// Parsed input points with the bytes they came from (kept to name lines in later errors).
 #[derive(Debug, Clone)]

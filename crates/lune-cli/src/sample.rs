@@ -30,8 +30,8 @@ use clap::{Args, ValueEnum};
 use lune_reconstruct::{Noise, NoiseKind, Sample, SampleError, Shape};
 
 use crate::error::CliError;
-use crate::input::format_point;
 use crate::pipeline::{warn, with_stdout};
+use lune_io::points::format_point;
 
 /// Extra help for `lune sample --help`.
 pub const AFTER_HELP: &str = "\
@@ -216,7 +216,7 @@ pub fn run(args: &SampleArgs) -> Result<(), CliError> {
                     "--truth is for --format points (the PLY holds the edges)",
                 ));
             }
-            let text = lune_reconstruct::ply::write(&s.points, &s.edges);
+            let text = lune_io::ply::write(&s.points, &s.edges);
             with_stdout(|w| w.write_all(text.as_bytes()))
         }
     }

@@ -5,10 +5,10 @@ use lune_delaunay::{Algorithm, BBox, Triangulation};
 use lune_predicates::Point;
 
 use crate::error::CliError;
-use crate::input::Source;
-use crate::output::{write_triangulation_json, Stats};
 use crate::pipeline::{load, report_duplicates, stderr_line, triangulate_loaded, with_stdout};
-use crate::svg::{Figure, Style};
+use lune_io::json::{write_triangulation_json, Stats};
+use lune_io::points::Source;
+use lune_io::svg::{Figure, Style};
 
 /// Extra help for `lune triangulate --help`.
 pub const AFTER_HELP: &str = "\

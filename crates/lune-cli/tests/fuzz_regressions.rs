@@ -6,7 +6,7 @@
 //! line that exists, never panics, and printed points parse back bit for bit.
 //! The first tests are seeds of the fuzz corpus, kept as examples.
 
-use lune_cli::input::{format_point, parse_points};
+use lune_io::points::{format_point, parse_points};
 
 /// The `parse` fuzz target's property on one input (see the module docs).
 fn check_parse(bytes: &[u8]) {

@@ -18,11 +18,11 @@
 use std::path::PathBuf;
 
 use lune_delaunay::Point;
+use lune_io::ply;
 use lune_reconstruct::cr::HullPolicy;
 use lune_reconstruct::crwn::{crwn, CrwnParams};
 use lune_reconstruct::curve::curve_noisy;
 use lune_reconstruct::metrics::distances;
-use lune_reconstruct::ply;
 use lune_reconstruct::sample::Edge;
 
 fn read(path: &PathBuf) -> Result<(Vec<Point>, Vec<Edge>), Box<dyn std::error::Error>> {

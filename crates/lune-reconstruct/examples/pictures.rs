@@ -36,7 +36,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let Ok(text) = fs::read_to_string(&path) else {
             continue;
         };
-        let c = lune_reconstruct::ply::read(&text)?;
+        let c = lune_io::ply::read(&text)?;
         let o = cr_points(&c.points, HullPolicy::Finite)?;
         let stem = name.replace('/', "-");
         let title = format!(

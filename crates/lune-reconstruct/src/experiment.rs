@@ -381,7 +381,7 @@ pub fn run_files(
             .and_then(|s| s.to_str())
             .unwrap_or(path)
             .to_string();
-        match crate::ply::read(text) {
+        match lune_io::ply::read(text) {
             Ok(c) => {
                 let (name, eps, noise) = parse_instance_name(&stem);
                 let _ = name;

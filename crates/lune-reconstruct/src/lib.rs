@@ -12,7 +12,6 @@ pub mod crwn;
 pub mod curve;
 pub mod experiment;
 pub mod metrics;
-pub mod ply;
 pub mod sample;
 mod smooth;
 mod tips;

@@ -1,4 +1,4 @@
-//! The `parse` target: the CLI's point parser (`lune_cli::input`) on
+//! The `parse` target: the CLI's point parser (`lune_io::points`) on
 //! arbitrary bytes, and a round trip of arbitrary `f64`s through the
 //! printed form.
 //!
@@ -17,7 +17,7 @@
 //!    comment) and parsed back to the identical bits (`-0.0` included).
 
 use crate::print::{bytes_lit, test_fn};
-use lune_cli::input::{format_point, line_of_point, parse_point_lines, parse_points, InputError};
+use lune_io::points::{format_point, line_of_point, parse_point_lines, parse_points, InputError};
 use lune_predicates::Point;
 
 /// One input of the `parse` target: the bytes of a point file.

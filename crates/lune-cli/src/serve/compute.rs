@@ -48,10 +48,10 @@ pub(crate) fn info() -> Value {
 }
 
 /// `POST /api/import`: the contract's text format, parsed by the CLI's own
-/// parser ([`crate::input`]); an empty file gives an empty point set.
+/// parser ([`lune_io::points`]); an empty file gives an empty point set.
 pub(crate) fn import(body: &[u8]) -> Result<Value, ApiError> {
-    let points =
-        crate::input::parse_point_lines(body).map_err(|e| ApiError::bad(format!("import: {e}")))?;
+    let points = lune_io::points::parse_point_lines(body)
+        .map_err(|e| ApiError::bad(format!("import: {e}")))?;
     if points.len() > MAX_POINTS {
         return Err(ApiError::new(
             413,

@@ -7,7 +7,7 @@
 //! are skipped; text after a `#` that follows the two numbers is a comment.
 //!
 //! A number is `[+-]? (D+ ('.' D*)? | '.' D+) ([eE] [+-]? D+)?` with `D` an ASCII digit, rounded
-//! to the nearest `f64` (round half to even, by [`f64::from_str`], which is correctly rounded).
+//! to the nearest `f64` (round half to even, by `<f64 as FromStr>::from_str`, which is correctly rounded).
 //! A value that underflows becomes 0 or a subnormal; a value that overflows is an error.
 //! The grammar is checked here before `f64::from_str` sees the token, because `from_str` accepts
 //! more than the contract (`inf`, `infinity`, `nan` in any case).
@@ -18,7 +18,7 @@
 //!
 //! # Example
 //! ```
-//! use lune_cli::input::parse_points;
+//! use lune_io::points::parse_points;
 //! let pts = parse_points(b"# a square\n0 0\n1,0\r\n1 1 # corner\n\n0, 1\n").unwrap();
 //! assert_eq!(pts.len(), 4);
 //! assert_eq!((pts[3].x, pts[3].y), (0.0, 1.0));

@@ -15,7 +15,7 @@
 //!
 //! # Example
 //! ```
-//! use lune_cli::svg::{Figure, Style};
+//! use lune_io::svg::{Figure, Style};
 //! use lune_predicates::Point;
 //! let pts = [Point::new(0., 0.), Point::new(1., 0.), Point::new(0., 1.)];
 //! let mut fig = Figure::fit(&pts);

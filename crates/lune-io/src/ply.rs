@@ -11,7 +11,8 @@ use core::fmt;
 
 use lune_predicates::Point;
 
-use crate::sample::Edge;
+/// An edge as two vertex indices.
+pub type Edge = (usize, usize);
 
 /// A PLY curve file: points and (possibly empty) edges.
 #[derive(Clone, Debug, PartialEq, Default)]
