@@ -27,7 +27,7 @@ use lune_delaunay::{triangulate, Algorithm, Point};
 use lune_reconstruct::cr::{cr, HullPolicy};
 use lune_reconstruct::crwn::{crwn, CrwnParams};
 use lune_reconstruct::curve::{curve, curve_noisy};
-use lune_reconstruct::sample::{Noise, NoiseKind, Prepared, Shape};
+use lune_workbench::sample::{Noise, NoiseKind, Prepared, Shape};
 
 fn clean(c: &mut Criterion) {
     let prep = Shape::named("blob").expect("catalog shape").prepare();

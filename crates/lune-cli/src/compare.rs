@@ -18,7 +18,7 @@ use clap::{Args, ValueEnum};
 use lune_delaunay::Algorithm;
 use lune_predicates::domain::MAX_DEGREE;
 use lune_predicates::Point;
-use lune_reconstruct::metrics::graph_shape;
+use lune_workbench::metrics::graph_shape;
 use serde_json::json;
 
 use crate::error::CliError;

@@ -18,8 +18,8 @@ use clap::Args;
 use lune_delaunay::Algorithm;
 use lune_predicates::domain::MAX_DEGREE;
 use lune_predicates::Point;
-use lune_reconstruct::metrics::{evaluate, Evaluation};
-use lune_reconstruct::{Noise, NoiseKind, Sample, Shape};
+use lune_workbench::metrics::{evaluate, Evaluation};
+use lune_workbench::{Noise, NoiseKind, Sample, Shape};
 
 use crate::compare::{compare, panel_svg, render_svg, Comparison};
 use crate::error::CliError;
@@ -139,7 +139,7 @@ fn edges_usize(e: &[[u32; 2]]) -> Vec<(usize, usize)> {
 
 /// Scores of each reconstruction panel against the truth: `(kind, evaluation)`.
 fn scores(c: &Comparison, truth: &Sample, kinds: &[&str]) -> Vec<(String, Evaluation)> {
-    let (curve_pts, curve_edges) = lune_reconstruct::metrics::curve_polyline(&truth.curve);
+    let (curve_pts, curve_edges) = lune_workbench::metrics::curve_polyline(&truth.curve);
     c.panels
         .iter()
         .filter(|p| kinds.contains(&p.kind.to_string().as_str()))

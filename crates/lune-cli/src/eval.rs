@@ -1,4 +1,4 @@
-//! `lune eval`: scores a reconstruction against a ground truth (`lune_reconstruct::metrics`).
+//! `lune eval`: scores a reconstruction against a ground truth (`lune_workbench::metrics`).
 //!
 //! - TRUTH: an ASCII PLY with points and edges (as `lune sample --format ply` and
 //!   `shared/curve-data/with-truth` write them), or an `i j` edge file over the points of
@@ -7,7 +7,7 @@
 //!   `edges`; for crwn and curve-noisy the points are new), a PLY, or an `i j` edge file over the
 //!   truth's points.
 //!
-//! What is printed (see `lune_reconstruct::metrics` for the definitions):
+//! What is printed (see `lune_workbench::metrics` for the definitions):
 //! - when the output's points equal the truth's (same count, equal `f64`s), the edge scores:
 //!   exact match of the edge sets, true/false positives, false negatives, precision, recall, F1
 //!   (exact: comparisons of index pairs);
@@ -26,8 +26,8 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 use lune_predicates::Point;
-use lune_reconstruct::metrics::{evaluate, normalize, Evaluation, GraphShape};
 use lune_reconstruct::Edge;
+use lune_workbench::metrics::{evaluate, normalize, Evaluation, GraphShape};
 
 use crate::error::CliError;
 use crate::pipeline::with_stdout;

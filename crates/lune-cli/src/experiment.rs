@@ -1,7 +1,7 @@
 //! `lune experiment`: the reconstruction experiment of `docs/reconstruction.md`
-//! (`lune_reconstruct::experiment`), with a progress bar.
+//! (`lune_workbench::experiment`), with a progress bar.
 //!
-//! Three parts, each scored by `lune_reconstruct::metrics` (success = exact match of the edge
+//! Three parts, each scored by `lune_workbench::metrics` (success = exact match of the edge
 //! set for algorithms on the input points; topological success for CRWN, see the library):
 //! 1. the synthetic sweep: shapes × `--eps` × `--noise` × algorithms × `--seeds` seeds
 //!    (adaptive samples with jitter 0.3; noise along the normal, one point per sample) →
@@ -28,10 +28,10 @@ use std::path::{Path, PathBuf};
 
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use lune_reconstruct::experiment::{
+use lune_workbench::experiment::{
     csv, markdown_table, noisy_summary, run_files, run_synthetic, svg_chart, Algo, Config, Row,
 };
-use lune_reconstruct::{NoiseKind, Shape};
+use lune_workbench::{NoiseKind, Shape};
 
 /// The reference algorithm of `noisy-summary.md`'s "worse" counts.
 const REFERENCE: &str = "crwn-finite";
@@ -52,7 +52,7 @@ WHAT IT WRITES (into --out)
   curve-data.csv curve-data.md curve-data.svg  every .ply under --data
   noisy-summary.md                           medians and worse-than-crwn counts, noisy parts
 
-ALGORITHMS (--algos; default: all of lune_reconstruct::experiment::Algo::all())
+ALGORITHMS (--algos; default: all of lune_workbench::experiment::Algo::all())
   cr-finite cr-infinite cr-clip crwn-finite crwn-infinite crwn-clip crust nn-crust
   cons-crust rng gabriel, and lune's own methods when the library has them
   (an unknown name lists every known one)

@@ -3,7 +3,7 @@
 //! The points go to standard output as `x y` lines (lune's input format, each coordinate in the
 //! shortest form that parses back to the same `f64`), the ground-truth edges (`i j` lines, `i < j`,
 //! sorted) to `--truth FILE`; or both as one ASCII PLY (`--format ply`, the layout of
-//! `shared/curve-data/with-truth`). The samplers are `lune_reconstruct::sample`:
+//! `shared/curve-data/with-truth`). The samplers are `lune_workbench::sample`:
 //!
 //! - `--eps E`: an eps-sample (every curve point within `E * f(p)` of a sample, `f` the local
 //!   feature size estimated from the medial axis of a dense sampling); smooth shapes only.
@@ -27,7 +27,7 @@ use std::fs;
 use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
-use lune_reconstruct::{Noise, NoiseKind, Sample, SampleError, Shape};
+use lune_workbench::{Noise, NoiseKind, Sample, SampleError, Shape};
 
 use crate::error::CliError;
 use crate::pipeline::{warn, with_stdout};

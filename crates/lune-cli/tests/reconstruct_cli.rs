@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use std::process::{Command, Output, Stdio};
 
 use lune_io::ply;
-use lune_reconstruct::metrics::normalize;
+use lune_workbench::metrics::normalize;
 use serde_json::Value;
 
 const LUNE: &str = env!("CARGO_BIN_EXE_lune");

@@ -55,7 +55,7 @@ use core::fmt;
 use lune_delaunay::{triangulate, Algorithm, BBox, Triangulation, TriangulationError, VertexId};
 use lune_predicates::{compare_circumradius, compare_distance, Point};
 
-use crate::sample::Edge;
+use crate::Edge;
 
 /// How the cells of hull sites enter `d_i` (see the module docs).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -478,8 +478,10 @@ mod tests {
         // eps < 1/5, every curve edge is an RNG edge. Checked with lune's RNG
         // on every smooth closed catalog shape, and with the exact oracle RNG
         // on the smaller samples.
-        for name in crate::sample::Shape::smooth_closed() {
-            let p = crate::sample::Shape::named(name).unwrap().prepare();
+        for name in lune_workbench::sample::Shape::smooth_closed() {
+            let p = lune_workbench::sample::Shape::named(name)
+                .unwrap()
+                .prepare();
             for seed in 0..3 {
                 let s = p.adaptive(0.19, 0.3, seed).unwrap();
                 let t = triangulate(&s.points, Algorithm::DivideAndConquer).unwrap();
@@ -506,7 +508,9 @@ mod tests {
 
     #[test]
     fn dense_circle_is_reconstructed_exactly() {
-        let p = crate::sample::Shape::named("circle").unwrap().prepare();
+        let p = lune_workbench::sample::Shape::named("circle")
+            .unwrap()
+            .prepare();
         let s = p.uniform(200, 0.0, 1).unwrap();
         for hull in [HullPolicy::Finite, HullPolicy::Infinite, HullPolicy::Clip] {
             let out = cr_points(&s.points, hull).unwrap();

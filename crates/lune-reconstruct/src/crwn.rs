@@ -782,7 +782,7 @@ impl Remaining for KdTree {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sample::{Noise, NoiseKind, Shape};
+    use lune_workbench::sample::{Noise, NoiseKind, Shape};
     use proptest::prelude::*;
 
     fn noisy_circle(n: usize, per: usize, factor: f64, seed: u64) -> Vec<Point> {
@@ -1182,7 +1182,7 @@ mod tests {
         .unwrap();
         let n = out.filtered.points.len();
         assert!(n < 150 && n > 40, "{n}");
-        let g = crate::metrics::graph_shape(n, &out.cr.edges);
+        let g = lune_workbench::metrics::graph_shape(n, &out.cr.edges);
         assert_eq!(g.components, 1);
     }
 }

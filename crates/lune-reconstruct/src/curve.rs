@@ -90,7 +90,7 @@ use lune_predicates::{
     Point,
 };
 
-use crate::sample::Edge;
+use crate::Edge;
 
 /// The long-edge ratio of steps 3 and 4 (a power of two, so the scaled
 /// comparison is exact).
@@ -1076,8 +1076,8 @@ pub fn curve_noisy_on(t: &Triangulation) -> Result<(Vec<Point>, Vec<Edge>), Curv
 #[cfg(test)]
 mod tests {
     use super::{capped, match_ends};
-    use crate::sample::{Noise, NoiseKind, Shape};
     use lune_delaunay::{triangulate, Algorithm, Point};
+    use lune_workbench::sample::{Noise, NoiseKind, Shape};
 
     #[test]
     fn end_matching_worklist_equals_recomputing_every_end_each_round() {

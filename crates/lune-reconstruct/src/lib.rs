@@ -1,5 +1,6 @@
-//! Curve reconstruction for lune: the thesis's CR and CRWN, samplers with
-//! ground truth, the noise model, PLY input/output, and quality metrics.
+//! Curve reconstruction for lune: the thesis's CR and CRWN, and lune's own
+//! `curve` and `curve-noisy`. Samplers, noise models and metrics are in
+//! `lune-workbench`; file formats in `lune-io`.
 //!
 //! See `docs/reconstruction.md` for the algorithms step by step, each choice
 //! the thesis leaves open, and measured results.
@@ -10,9 +11,6 @@
 pub mod cr;
 pub mod crwn;
 pub mod curve;
-pub mod experiment;
-pub mod metrics;
-pub mod sample;
 mod smooth;
 mod tips;
 
@@ -21,4 +19,5 @@ pub use crwn::{
     crwn, crwn_filter, crwn_on, CrwnError, CrwnOutput, CrwnParams, Filtered, PruneCircle,
 };
 pub use curve::{curve, curve_noisy, curve_noisy_on, curve_points, CurveError};
-pub use sample::{Edge, Noise, NoiseKind, Prepared, Sample, SampleError, Shape};
+/// An undirected edge between two point indices, `i < j`.
+pub type Edge = (usize, usize);

@@ -89,7 +89,7 @@
 
 use lune_predicates::{orient2d, Orientation, Point};
 
-use crate::sample::Edge;
+use crate::Edge;
 
 /// Smallest half-width of a window (5 points: a circle has 3 parameters).
 pub const MIN_HALF_WINDOW: usize = 2;

@@ -41,7 +41,7 @@ use core::cmp::Ordering;
 use lune_delaunay::{Triangulation, VertexId};
 use lune_predicates::compare_lengths;
 
-use crate::sample::Edge;
+use crate::Edge;
 
 /// No neighbour in a slot of [`insert_isolated`]'s adjacency.
 const NONE: usize = usize::MAX;

@@ -11,8 +11,8 @@ use lune_oracle::predicates::{dist2_q, dot_q, point_q, sign, PointQ};
 use lune_reconstruct::curve::{
     curve, curve_noisy, curve_noisy_on, curve_points, denoise, CORNER_RATIO, MATCH_RATIO, RATIO,
 };
-use lune_reconstruct::metrics::{graph_shape, normalize};
-use lune_reconstruct::{Noise, NoiseKind, Shape};
+use lune_workbench::metrics::{graph_shape, normalize};
+use lune_workbench::{Noise, NoiseKind, Shape};
 use num_rational::BigRational;
 use proptest::prelude::*;
 
@@ -213,7 +213,7 @@ fn noisy(
     per: usize,
     kind: NoiseKind,
     seed: u64,
-) -> lune_reconstruct::Sample {
+) -> lune_workbench::Sample {
     let prep = Shape::named(name).unwrap().prepare();
     let clean = prep.adaptive(eps, 0.3, seed).unwrap();
     let noise = Noise {
@@ -373,9 +373,9 @@ fn curve_noisy_degenerate_input() {
 
 /// Hausdorff distance / bbox diagonal of the polyline `(p, e)` to the true
 /// curve of `s`.
-fn hausdorff_to_truth(s: &lune_reconstruct::Sample, p: &[Point], e: &[(usize, usize)]) -> f64 {
-    let (cp, ce) = lune_reconstruct::metrics::curve_polyline(&s.curve);
-    lune_reconstruct::metrics::distances(p, e, &cp, &ce)
+fn hausdorff_to_truth(s: &lune_workbench::Sample, p: &[Point], e: &[(usize, usize)]) -> f64 {
+    let (cp, ce) = lune_workbench::metrics::curve_polyline(&s.curve);
+    lune_workbench::metrics::distances(p, e, &cp, &ce)
         .unwrap()
         .hausdorff
 }
@@ -475,7 +475,7 @@ fn smoothing_keeps_path_ends_at_degree_one_and_reaches_the_true_ends() {
         let d = degrees(p.len(), &e);
         assert_eq!(d.iter().filter(|&&x| x == 1).count(), 2, "seed {seed}");
         assert_eq!(e.len(), p.len() - 1, "seed {seed}: not one path");
-        let (cp, _) = lune_reconstruct::metrics::curve_polyline(&s.curve);
+        let (cp, _) = lune_workbench::metrics::curve_polyline(&s.curve);
         let diag = {
             let (mut lo, mut hi) = ((f64::MAX, f64::MAX), (f64::MIN, f64::MIN));
             for q in &cp {

@@ -11,8 +11,9 @@ use std::sync::{Mutex, OnceLock};
 use std::time::Instant;
 
 use lune_delaunay::{triangulate, Algorithm, Point, Triangulation, TriangulationError};
-use lune_reconstruct::sample::Prepared;
-use lune_reconstruct::{CrwnParams, Shape};
+use lune_reconstruct::CrwnParams;
+use lune_workbench::sample::Prepared;
+use lune_workbench::Shape;
 use serde::ser::{SerializeMap, Serializer};
 use serde::Serialize;
 use serde_json::{json, Map, Value};

@@ -4,7 +4,7 @@
 //! `curve-noisy` on thesis-style noise.
 //!
 //! ```text
-//! cargo run --profile test -p lune-reconstruct --example pictures -- docs/reconstruction
+//! cargo run --profile test -p lune-workbench --example pictures -- docs/reconstruction
 //! ```
 use std::fs;
 use std::path::Path;
@@ -12,8 +12,8 @@ use std::path::Path;
 use lune_reconstruct::cr::{cr_points, HullPolicy};
 use lune_reconstruct::crwn::{crwn, CrwnParams};
 use lune_reconstruct::curve::{curve_noisy, curve_points};
-use lune_reconstruct::experiment::{read_points_lenient, svg_reconstruction};
-use lune_reconstruct::sample::{Noise, NoiseKind, Shape};
+use lune_workbench::experiment::{read_points_lenient, svg_reconstruction};
+use lune_workbench::sample::{Noise, NoiseKind, Shape};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let out = std::env::args()

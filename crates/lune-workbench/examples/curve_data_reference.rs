@@ -12,7 +12,7 @@
 //! (the reference's own resolution).
 //!
 //! ```text
-//! cargo run --release -p lune-reconstruct --example curve_data_reference [-- DIR]
+//! cargo run --release -p lune-workbench --example curve_data_reference [-- DIR]
 //! ```
 //! `DIR` defaults to `../shared/curve-data/with-truth`.
 use std::path::PathBuf;
@@ -22,8 +22,8 @@ use lune_io::ply;
 use lune_reconstruct::cr::HullPolicy;
 use lune_reconstruct::crwn::{crwn, CrwnParams};
 use lune_reconstruct::curve::curve_noisy;
-use lune_reconstruct::metrics::distances;
-use lune_reconstruct::sample::Edge;
+use lune_workbench::metrics::distances;
+use lune_workbench::sample::Edge;
 
 fn read(path: &PathBuf) -> Result<(Vec<Point>, Vec<Edge>), Box<dyn std::error::Error>> {
     let c = ply::read(&std::fs::read_to_string(path)?)?;

@@ -1,7 +1,7 @@
 //! Runs the experiment of `docs/reconstruction.md` and writes its files.
 //!
 //! ```text
-//! cargo run --profile test -p lune-reconstruct --example experiment -- OUTDIR [SEEDS]
+//! cargo run --profile test -p lune-workbench --example experiment -- OUTDIR [SEEDS]
 //! ```
 //! Writes into `OUTDIR`:
 //! - `synthetic.csv`, `synthetic.md`, `synthetic.svg`: the sweep over the
@@ -34,10 +34,10 @@
 use std::fs;
 use std::path::Path;
 
-use lune_reconstruct::experiment::{
+use lune_workbench::experiment::{
     csv, markdown_table, noisy_summary, run_files, run_synthetic, svg_chart, Config, Row,
 };
-use lune_reconstruct::{NoiseKind, Shape};
+use lune_workbench::{NoiseKind, Shape};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();

@@ -3,14 +3,14 @@
 //! measurement).
 //!
 //! ```text
-//! cargo run --release -p lune-reconstruct --example timing -- 1000000
+//! cargo run --release -p lune-workbench --example cr_timing -- 1000000
 //! ```
 use std::time::Instant;
 
 use lune_delaunay::{triangulate, Algorithm};
 use lune_reconstruct::cr::{cr, HullPolicy};
 use lune_reconstruct::crwn::{crwn, CrwnParams};
-use lune_reconstruct::sample::{Noise, NoiseKind, Shape};
+use lune_workbench::sample::{Noise, NoiseKind, Shape};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let n: usize = std::env::args()

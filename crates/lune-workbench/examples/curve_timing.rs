@@ -9,15 +9,15 @@
 //! is the fairer figure on a loaded machine.
 //!
 //! ```text
-//! cargo run --release -p lune-reconstruct --example curve_timing -- 1000000
-//! cargo run --profile test -p lune-reconstruct --example curve_timing -- 1000000
-//! cargo run --release -p lune-reconstruct --example curve_timing -- 1000000 noisy  # curve_noisy x3
+//! cargo run --release -p lune-workbench --example curve_timing -- 1000000
+//! cargo run --profile test -p lune-workbench --example curve_timing -- 1000000
+//! cargo run --release -p lune-workbench --example curve_timing -- 1000000 noisy  # curve_noisy x3
 //! ```
 use std::time::Instant;
 
 use lune_delaunay::{triangulate, Algorithm, Point};
 use lune_reconstruct::curve::{curve, curve_noisy, curve_points, denoise};
-use lune_reconstruct::sample::{Edge, Noise, NoiseKind, Shape};
+use lune_workbench::sample::{Edge, Noise, NoiseKind, Shape};
 
 /// Process CPU time (user + system) in seconds, when `/proc` has it.
 fn cpu() -> Option<f64> {

@@ -18,10 +18,10 @@ use std::time::Instant;
 use lune_delaunay::{triangulate, Algorithm as DtAlgorithm, Triangulation};
 use lune_predicates::Point;
 
-use crate::cr::{cr, HullPolicy};
-use crate::crwn::{crwn_on, CrwnParams};
 use crate::metrics::{self, Evaluation};
 use crate::sample::{Edge, Noise, NoiseKind, SampleError, Shape};
+use lune_reconstruct::{cr, HullPolicy};
+use lune_reconstruct::{crwn_on, CrwnParams};
 
 /// An algorithm of the comparison.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -40,9 +40,9 @@ pub enum Algo {
     Rng,
     /// The Gabriel graph itself.
     Gabriel,
-    /// lune's own method ([`crate::curve::curve`]).
+    /// lune's own method ([`lune_reconstruct::curve::curve`]).
     Curve,
-    /// lune's own noisy method ([`crate::curve::curve_noisy`]).
+    /// lune's own noisy method ([`lune_reconstruct::curve::curve_noisy`]).
     CurveNoisy,
 }
 
@@ -187,8 +187,8 @@ fn run_algo(algo: Algo, t: &Triangulation, pts: &[Point]) -> (Vec<Point>, Vec<Ed
         Algo::ConservativeCrust => (pts.to_vec(), conv(&lune_graphs::conservative_crust(t))),
         Algo::Rng => (pts.to_vec(), conv(&lune_graphs::rng(t))),
         Algo::Gabriel => (pts.to_vec(), conv(&lune_graphs::gabriel(t))),
-        Algo::Curve => (pts.to_vec(), crate::curve::curve(t)),
-        Algo::CurveNoisy => crate::curve::curve_noisy_on(t).unwrap_or_default(),
+        Algo::Curve => (pts.to_vec(), lune_reconstruct::curve::curve(t)),
+        Algo::CurveNoisy => lune_reconstruct::curve::curve_noisy_on(t).unwrap_or_default(),
     };
     (p, e, start.elapsed().as_secs_f64())
 }

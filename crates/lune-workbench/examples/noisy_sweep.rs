@@ -7,15 +7,16 @@
 //! which.
 //!
 //! ```text
-//! cargo run --profile test -p lune-reconstruct --example noisy_sweep -- FROM TO
+//! cargo run --profile test -p lune-workbench --example noisy_sweep -- FROM TO
 //! ```
 //! (seeds `FROM..TO`; default `0 5`).
 use std::path::Path;
 
 use lune_delaunay::Point;
-use lune_reconstruct::experiment::{median, run_files, run_instance, Algo, Expect};
-use lune_reconstruct::metrics::{curve_polyline, distances, graph_shape};
-use lune_reconstruct::{HullPolicy, Noise, NoiseKind, Shape};
+use lune_reconstruct::HullPolicy;
+use lune_workbench::experiment::{median, run_files, run_instance, Algo, Expect};
+use lune_workbench::metrics::{curve_polyline, distances, graph_shape};
+use lune_workbench::{Noise, NoiseKind, Shape};
 
 /// `(name, seed, H curve-noisy, H crwn, components)` per instance.
 type Scores = Vec<(String, u64, f64, f64, usize)>;
