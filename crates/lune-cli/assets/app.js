@@ -13,23 +13,38 @@
 "use strict";
 
 (function () {
-  // ---- layers: name, label, colour, width ---------------------------------
-  const LAYERS = [
-    { key: "delaunay", label: "Delaunay", color: "#c8c8c8", width: 1 },
-    { key: "voronoi", label: "Voronoi (with rays)", color: "#e08a2c", width: 1 },
-    { key: "gabriel", label: "Gabriel", color: "#7fb3d5", width: 1.5 },
-    { key: "rng", label: "RNG", color: "#2a5db0", width: 1.5 },
-    { key: "beta", label: "beta-skeleton (lune)", color: "#8e44ad", width: 1.5 },
-    { key: "beta-circle", label: "beta-skeleton (circle)", color: "#c0392b", width: 1.5 },
-    { key: "nng", label: "NNG", color: "#16a085", width: 2 },
-    { key: "emst", label: "EMST", color: "#27ae60", width: 2 },
-    { key: "urquhart", label: "Urquhart", color: "#7f8c8d", width: 1.5 },
-    { key: "crust", label: "crust", color: "#d35400", width: 2 },
-    { key: "nn-crust", label: "NN-crust", color: "#b7950b", width: 2 },
-    { key: "conservative-crust", label: "conservative crust", color: "#6c3483", width: 2 },
-    { key: "cr", label: "CR (Remove Edges)", color: "#111111", width: 2.5 },
-    { key: "crwn", label: "CRWN", color: "#111111", width: 2.5 },
-  ];
+  // ---- layers ----------------------------------------------------------------
+  // The layers are the server's method table (GET /api/info, "layers"); this
+  // page only chooses how to draw them. A method without a style here gets
+  // a colour of PALETTE, so a new row of the table shows up as a new layer.
+  const STYLE = {
+    delaunay: { label: "Delaunay", color: "#c8c8c8", width: 1 },
+    voronoi: { label: "Voronoi (with rays)", color: "#e08a2c", width: 1 },
+    gabriel: { label: "Gabriel", color: "#7fb3d5", width: 1.5 },
+    rng: { label: "RNG", color: "#2a5db0", width: 1.5 },
+    beta: { label: "beta-skeleton (lune)", color: "#8e44ad", width: 1.5 },
+    "beta-circle": { label: "beta-skeleton (circle)", color: "#c0392b", width: 1.5 },
+    nng: { label: "NNG", color: "#16a085", width: 2 },
+    emst: { label: "EMST", color: "#27ae60", width: 2 },
+    urquhart: { label: "Urquhart", color: "#7f8c8d", width: 1.5 },
+    crust: { label: "crust", color: "#d35400", width: 2 },
+    "nn-crust": { label: "NN-crust", color: "#b7950b", width: 2 },
+    "conservative-crust": { label: "conservative crust", color: "#6c3483", width: 2 },
+    cr: { label: "CR (Remove Edges)", color: "#111111", width: 2.5 },
+    crwn: { label: "CRWN", color: "#111111", width: 2.5 },
+  };
+  const PALETTE = ["#1abc9c", "#e67e22", "#9b59b6", "#34495e", "#f1c40f", "#e84393"];
+  // Layers the page draws over its own points only (new points are CRWN's alone here).
+  let LAYERS = [];
+  function layersFromInfo(info) {
+    let spare = 0;
+    return (info.layers || [])
+      .filter((l) => !l.new_points || l.name === "crwn")
+      .map((l) => {
+        const st = STYLE[l.name] || { label: l.name, color: PALETTE[spare++ % PALETTE.length], width: 2 };
+        return { key: l.name, label: st.label, color: st.color, width: st.width, summary: l.summary };
+      });
+  }
   const DELETED_COLOR = "#e23b3b";
   const CIRCLE_COLOR = "#e08a2c";
   const FILTERED_COLOR = "#2a5db0";
@@ -636,6 +651,7 @@
       const sw = document.createElement("span");
       sw.className = "swatch";
       sw.style.background = l.color;
+      label.title = l.summary || "";
       label.append(input, sw, document.createTextNode(l.label));
       box.appendChild(label);
     }
@@ -761,6 +777,9 @@
     try {
       const res = await fetch("/api/info");
       state.info = await res.json();
+      LAYERS = layersFromInfo(state.info);
+      buildLayerBoxes();
+      syncControls();
       const sel = $("preset-curve");
       for (const name of state.info.presets || []) {
         const o = document.createElement("option");
@@ -773,7 +792,6 @@
   }
 
   function wire() {
-    buildLayerBoxes();
     attach("main");
     attach("noisy");
     $("btn-voronoi").addEventListener("click", () => toggle("voronoi"));
@@ -842,7 +860,7 @@
     fit,
     toScreen: (p) => toScreen(p, panels.main),
     // True when no request is pending and the last answer is drawn.
-    idle: () => !state.inFlight && !state.dirty && state.answered === state.seq && frame === null,
+    idle: () => state.info !== null && !state.inFlight && !state.dirty && state.answered === state.seq && frame === null,
     // Draws now (not at the next animation frame).
     drawNow: () => drawNow(),
   };

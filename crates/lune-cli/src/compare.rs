@@ -18,14 +18,14 @@ use clap::{Args, ValueEnum};
 use lune_delaunay::Algorithm;
 use lune_predicates::domain::MAX_DEGREE;
 use lune_predicates::Point;
-use lune_workbench::metrics::graph_shape;
 use serde_json::json;
 
 use crate::error::CliError;
-use crate::graph::{compute, GraphArgs, GraphFormat, Hull, Kind};
+use crate::graph::{compute, parse_spec, Hull};
 use crate::pipeline::{load, report_duplicates, triangulate_loaded, with_stdout, Triangulated};
 use lune_io::points::Source;
 use lune_io::svg::{Figure, Style};
+use lune_methods::{Param, Spec};
 
 /// The graphs `lune compare` draws when `--graphs` is not given.
 pub const DEFAULT_GRAPHS: &str = "delaunay,gabriel,rng,beta=1.7,nng,emst,crust,nn-crust,cr";
@@ -59,8 +59,8 @@ pub enum CompareFormat {
 #[derive(Debug, Clone, Args)]
 pub struct CompareArgs {
     /// Comma-separated graph kinds (any `lune graph` KIND), one panel each.
-    #[arg(long, value_delimiter = ',', default_value = DEFAULT_GRAPHS, value_parser = parse_kind)]
-    pub graphs: Vec<Kind>,
+    #[arg(long, value_delimiter = ',', default_value = DEFAULT_GRAPHS, value_parser = parse_spec)]
+    pub graphs: Vec<Spec>,
     /// Output format on standard output.
     #[arg(long, value_enum, default_value_t = CompareFormat::Svg)]
     pub format: CompareFormat,
@@ -81,19 +81,15 @@ pub struct CompareArgs {
     pub file: String,
 }
 
-fn parse_kind(s: &str) -> Result<Kind, String> {
-    s.parse::<Kind>().map_err(|e| e.to_string())
-}
-
 /// One graph of a comparison.
 #[derive(Debug, Clone)]
 pub struct Panel {
-    /// The graph kind.
-    pub kind: Kind,
+    /// The method and its parameters.
+    pub kind: Spec,
     /// New points (crwn, curve-noisy), in input units; `None`: the input points.
     pub points: Option<Vec<Point>>,
-    /// Edges `[i, j]`, `i < j`, sorted.
-    pub edges: Vec<[u32; 2]>,
+    /// Edges `(i, j)`, `i < j`, sorted.
+    pub edges: Vec<(u32, u32)>,
     /// Wall time of building this graph from the shared triangulation.
     pub time: Duration,
     /// Sum of the edge lengths (an `f64` construction).
@@ -139,47 +135,32 @@ pub struct Comparison {
 pub fn compare(
     points: &[Point],
     tri: &Triangulated,
-    kinds: &[Kind],
+    kinds: &[Spec],
     hull: Hull,
     radius: Option<f64>,
 ) -> Result<Comparison, CliError> {
     let t = &tri.triangulation;
-    let args = GraphArgs {
-        kind: Kind::Graph(lune_graphs::GraphKind::Delaunay),
-        format: GraphFormat::None,
-        stats: false,
-        hull,
-        radius,
-        file: String::new(),
-    };
-    let duplicates = t.duplicate_count();
     let mut panels = Vec::with_capacity(kinds.len());
     for &kind in kinds {
+        // The options apply to the panels whose method takes them.
+        let m = kind.method();
+        let spec = crate::graph::with_options(
+            kind,
+            m.takes(Param::Hull).then_some(hull),
+            radius.filter(|_| m.takes(Param::Radius)),
+            tri,
+        )?;
         let start = Instant::now();
-        let result = compute(kind, tri, &args)?;
+        let result = compute(&spec, tri)?;
         let time = start.elapsed();
         let pts: &[Point] = result.points.as_deref().unwrap_or(points);
-        let edges: Vec<(usize, usize)> = result
-            .edges
-            .iter()
-            .map(|&[i, j]| (i as usize, j as usize))
-            .collect();
-        let shape = graph_shape(pts.len(), &edges);
-        // Duplicates are isolated in every graph over the input; they are not vertices.
-        let dups = if result.points.is_some() {
-            0
-        } else {
-            duplicates
-        };
+        let stats = result.graph.stats();
         panels.push(Panel {
             kind,
-            total_length: edges
-                .iter()
-                .map(|&(i, j)| (pts[i].x - pts[j].x).hypot(pts[i].y - pts[j].y))
-                .sum(),
-            components: shape.components + shape.isolated - dups,
-            max_degree: shape.max_degree,
-            edges: result.edges,
+            total_length: result.graph.total_length(pts),
+            components: stats.components,
+            max_degree: stats.max_degree,
+            edges: result.graph.edges().to_vec(),
             points: result.points,
             time,
         });
@@ -240,7 +221,7 @@ pub fn panel_svg(c: &Comparison, panel: &Panel, caption: bool) -> String {
     }
     fig.edges(
         pts,
-        panel.edges.iter().map(|&[i, j]| (i as usize, j as usize)),
+        panel.edges.iter().map(|&(i, j)| (i as usize, j as usize)),
         &Style::EDGES,
     );
     fig.points(pts, &Style::POINTS);
@@ -520,7 +501,7 @@ mod tests {
         let loaded = square_with_centre();
         let tri = triangulate_loaded(&loaded, Algorithm::DivideAndConquer, Some(MAX_DEGREE))
             .expect("triangulates");
-        let kinds: Vec<Kind> = kinds.split(',').map(|k| k.parse().expect("kind")).collect();
+        let kinds: Vec<Spec> = kinds.split(',').map(|k| k.parse().expect("kind")).collect();
         compare(&loaded.points, &tri, &kinds, Hull::Finite, None).expect("compares")
     }
 

@@ -23,8 +23,9 @@ use lune_workbench::{Noise, NoiseKind, Sample, Shape};
 
 use crate::compare::{compare, panel_svg, render_svg, Comparison};
 use crate::error::CliError;
-use crate::graph::{Hull, Kind};
+use crate::graph::Hull;
 use crate::pipeline::{triangulate_loaded, Loaded};
+use lune_methods::Spec;
 
 /// The graphs of the clean panel.
 pub const CLEAN_GRAPHS: &str =
@@ -77,7 +78,7 @@ fn sample_error(e: impl std::fmt::Display) -> CliError {
     CliError::Usage(format!("demo: {e}"))
 }
 
-fn kinds(list: &str) -> Vec<Kind> {
+fn kinds(list: &str) -> Vec<Spec> {
     list.split(',')
         .map(|k| k.parse().expect("the demo's graph lists are valid kinds"))
         .collect()
@@ -133,8 +134,8 @@ fn comparison_of(points: &[Point], graphs: &str) -> Result<Comparison, CliError>
     compare(points, &tri, &kinds(graphs), Hull::Finite, None)
 }
 
-fn edges_usize(e: &[[u32; 2]]) -> Vec<(usize, usize)> {
-    e.iter().map(|&[i, j]| (i as usize, j as usize)).collect()
+fn edges_usize(e: &[(u32, u32)]) -> Vec<(usize, usize)> {
+    e.iter().map(|&(i, j)| (i as usize, j as usize)).collect()
 }
 
 /// Scores of each reconstruction panel against the truth: `(kind, evaluation)`.

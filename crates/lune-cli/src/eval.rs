@@ -26,8 +26,8 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 use lune_predicates::Point;
-use lune_reconstruct::Edge;
 use lune_workbench::metrics::{evaluate, normalize, Evaluation, GraphShape};
+use lune_workbench::Edge;
 
 use crate::error::CliError;
 use crate::pipeline::with_stdout;
@@ -183,7 +183,7 @@ fn read_ply(file: &str, text: &str) -> Result<(Vec<Point>, Vec<Edge>), CliError>
             format!("PLY: {}", e.message),
         )
     })?;
-    let edges = c.normalized_edges();
+    let edges = normalize(&c.edges);
     Ok((c.points, edges))
 }
 

@@ -29,7 +29,8 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use lune_workbench::experiment::{
-    csv, markdown_table, noisy_summary, run_files, run_synthetic, svg_chart, Algo, Config, Row,
+    csv, markdown_table, noisy_summary, parse_algo, run_files, run_synthetic, svg_chart, Config,
+    Row,
 };
 use lune_workbench::{NoiseKind, Shape};
 
@@ -52,10 +53,10 @@ WHAT IT WRITES (into --out)
   curve-data.csv curve-data.md curve-data.svg  every .ply under --data
   noisy-summary.md                           medians and worse-than-crwn counts, noisy parts
 
-ALGORITHMS (--algos; default: all of lune_workbench::experiment::Algo::all())
-  cr-finite cr-infinite cr-clip crwn-finite crwn-infinite crwn-clip crust nn-crust
-  cons-crust rng gabriel, and lune's own methods when the library has them
-  (an unknown name lists every known one)
+ALGORITHMS (--algos; default: cr-finite cr-infinite cr-clip crwn-finite crust nn-crust
+  cons-crust rng gabriel curve curve-noisy)
+  any label of the method table (cr-clip, crwn-infinite, emst, ...) or graph kind (beta=1.5);
+  an unknown name lists every known one
 
 EXAMPLES
   lune experiment --out docs/reconstruction                 # the docs' tables and charts
@@ -81,7 +82,7 @@ pub struct ExperimentArgs {
     /// Shapes (default: the smooth closed shapes, spiral and arc).
     #[arg(long)]
     pub shapes: Option<String>,
-    /// Algorithms (default: the library's standard comparison, `Algo::all()`).
+    /// Algorithms (default: the library's standard comparison, `standard_algos()`).
     #[arg(long)]
     pub algos: Option<String>,
     /// Noise levels of the noisy sweep, or `none`.
@@ -156,7 +157,7 @@ pub fn config(args: &ExperimentArgs) -> Result<Config, CliError> {
         c.algos = a
             .split(',')
             .map(|s| {
-                Algo::parse(s.trim()).ok_or_else(|| {
+                parse_algo(s.trim()).ok_or_else(|| {
                     usage(format!(
                         "unknown algorithm `{}` (known: {})",
                         s.trim(),
@@ -169,13 +170,9 @@ pub fn config(args: &ExperimentArgs) -> Result<Config, CliError> {
     Ok(c)
 }
 
-/// Every name `--algos` accepts.
+/// Every name `--algos` accepts (besides `beta=B` forms): the method table's labels.
 pub fn algo_names() -> Vec<String> {
-    let mut v: Vec<Algo> = Algo::all();
-    for extra in ["crwn-infinite", "crwn-clip"] {
-        v.extend(Algo::parse(extra));
-    }
-    v.into_iter().map(Algo::name).collect()
+    lune_workbench::experiment::algo_labels()
 }
 
 fn bar(quiet: bool, message: &'static str) -> ProgressBar {

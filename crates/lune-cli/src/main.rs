@@ -65,7 +65,7 @@ enum Command {
     #[command(after_long_help = triangulate::AFTER_HELP)]
     Triangulate(triangulate::TriangulateArgs),
     /// A neighbourhood graph (delaunay, gabriel, rng, beta=B, nng, emst, crust, cr, ...) of a point file.
-    #[command(after_long_help = graph::AFTER_HELP)]
+    #[command(after_long_help = graph::after_help())]
     Graph(graph::GraphArgs),
     /// Every graph of the same points side by side: one SVG or HTML page with a table (or JSON).
     #[command(after_long_help = lune_cli::compare::AFTER_HELP)]

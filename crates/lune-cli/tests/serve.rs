@@ -146,6 +146,13 @@ fn post(addr: SocketAddr, path: &str, body: &str) -> Reply {
     raw(addr, &req)
 }
 
+fn pairs(edges: &[(u32, u32)]) -> Vec<(usize, usize)> {
+    edges
+        .iter()
+        .map(|&(i, j)| (i as usize, j as usize))
+        .collect()
+}
+
 fn edges_of(v: &Value) -> Vec<(usize, usize)> {
     v.as_array()
         .expect("an edge array")
@@ -319,11 +326,7 @@ fn bad_requests_get_4xx_with_a_message_and_the_server_keeps_running() {
             400,
             "unknown layer",
         ),
-        (
-            r#"{"points": [], "layers": ["beta=0.5"]}"#,
-            400,
-            "at least 1",
-        ),
+        (r#"{"points": [], "layers": ["beta=0.5"]}"#, 400, ">= 1"),
         (
             r#"{"points": [], "layers": ["beta-circle=nan"]}"#,
             400,
@@ -590,7 +593,7 @@ fn every_layer_equals_its_library_call() {
         let cr = lune_reconstruct::cr(&tri, lune_reconstruct::HullPolicy::Finite);
         assert_eq!(
             edges_of(&v["layers"]["cr"]["edges"]),
-            cr.edges,
+            pairs(cr.graph.edges()),
             "cr, seed {seed}"
         );
         let deleted: Vec<_> = v["layers"]["cr"]["deleted"]
@@ -604,7 +607,11 @@ fn every_layer_equals_its_library_call() {
                 )
             })
             .collect();
-        let want: Vec<_> = cr.deleted.iter().map(|d| d.edge).collect();
+        let want: Vec<_> = cr
+            .deleted
+            .iter()
+            .map(|d| (d.edge.0 as usize, d.edge.1 as usize))
+            .collect();
         assert_eq!(deleted, want, "cr deleted, seed {seed}");
         // Voronoi: one vertex per triangle; each interior Delaunay edge a
         // segment, each hull edge a ray.
@@ -638,7 +645,7 @@ fn cr_hull_policies_are_passed_through() {
         assert_eq!(r.status, 200);
         let v = r.json();
         let policy = lune_reconstruct::HullPolicy::parse(hull).expect("policy");
-        let want = lune_reconstruct::cr(&tri, policy).edges;
+        let want = pairs(lune_reconstruct::cr(&tri, policy).graph.edges());
         assert_eq!(edges_of(&v["layers"]["cr"]["edges"]), want, "{hull}");
         assert_eq!(v["layers"]["cr"]["hull"], hull);
     }

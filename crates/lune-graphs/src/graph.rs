@@ -37,7 +37,156 @@ impl Adjacency {
     }
 }
 
+/// Why [`Graph::new`] or [`Graph::with_vertices`] refused an edge list.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EdgeError {
+    /// An end is not below the number of points.
+    OutOfRange {
+        /// The edge as given.
+        edge: (u32, u32),
+        /// The number of points.
+        num_points: usize,
+    },
+    /// Both ends are the same point.
+    Loop {
+        /// The index of the loop.
+        vertex: u32,
+    },
+    /// An end is not a vertex (a duplicate point).
+    NotAVertex {
+        /// The edge as given.
+        edge: (u32, u32),
+    },
+}
+
+impl core::fmt::Display for EdgeError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match *self {
+            EdgeError::OutOfRange { edge, num_points } => write!(
+                f,
+                "edge [{}, {}] names a point outside 0..{num_points}",
+                edge.0, edge.1
+            ),
+            EdgeError::Loop { vertex } => write!(f, "edge [{vertex}, {vertex}] is a loop"),
+            EdgeError::NotAVertex { edge } => write!(
+                f,
+                "edge [{}, {}] touches a duplicate point, which is not a vertex",
+                edge.0, edge.1
+            ),
+        }
+    }
+}
+
+impl std::error::Error for EdgeError {}
+
+/// What researchers read off a graph's structure: [`Graph::stats`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GraphStats {
+    /// Distinct points (the vertices).
+    pub vertices: usize,
+    /// Edges.
+    pub edges: usize,
+    /// Connected components over the vertices (an isolated vertex is one).
+    pub components: usize,
+    /// Vertices without an edge.
+    pub isolated: usize,
+    /// The largest degree (0 without edges).
+    pub max_degree: usize,
+}
+
+impl GraphStats {
+    /// Components that have at least one edge (`components - isolated`).
+    pub fn components_with_edges(&self) -> usize {
+        self.components - self.isolated
+    }
+}
+
 impl Graph {
+    /// A graph over `num_points` points, every one a vertex, from any list
+    /// of edges: each pair is normalised to `i < j`, sorted and
+    /// deduplicated. This is how a method outside this crate (CR, `curve`,
+    /// a file of edges) builds its [`Graph`].
+    ///
+    /// # Errors
+    /// [`EdgeError`] for an end out of range or a loop.
+    ///
+    /// # Example
+    /// ```
+    /// let g = lune_graphs::Graph::new(3, [(2, 0), (0, 1), (1, 0)])?;
+    /// assert_eq!(g.edges(), &[(0, 1), (0, 2)]);
+    /// assert!(lune_graphs::Graph::new(2, [(0, 2)]).is_err());
+    /// # Ok::<(), lune_graphs::EdgeError>(())
+    /// ```
+    pub fn new(
+        num_points: usize,
+        edges: impl IntoIterator<Item = (u32, u32)>,
+    ) -> Result<Graph, EdgeError> {
+        Graph::with_vertices(vec![true; num_points], edges)
+    }
+
+    /// A graph over the points of triangulation `t` (its vertices: the first
+    /// occurrence of each point), from any list of edges over input indices,
+    /// normalised as in [`Graph::new`].
+    ///
+    /// # Errors
+    /// [`EdgeError`] for an end out of range, a loop, or a duplicate point.
+    pub fn on(
+        t: &lune_delaunay::Triangulation,
+        edges: impl IntoIterator<Item = (u32, u32)>,
+    ) -> Result<Graph, EdgeError> {
+        let mut is_vertex = vec![false; t.points().len()];
+        for v in t.vertices() {
+            is_vertex[v.index()] = true;
+        }
+        Graph::with_vertices(is_vertex, edges)
+    }
+
+    /// A graph over `is_vertex.len()` points of which those with
+    /// `is_vertex[i]` are vertices (the others are duplicates), from any
+    /// list of edges, normalised as in [`Graph::new`].
+    ///
+    /// # Errors
+    /// [`EdgeError`] for an end out of range, a loop, or an end that is not
+    /// a vertex.
+    pub fn with_vertices(
+        is_vertex: Vec<bool>,
+        edges: impl IntoIterator<Item = (u32, u32)>,
+    ) -> Result<Graph, EdgeError> {
+        let n = is_vertex.len();
+        let edges: Vec<(u32, u32)> = edges.into_iter().collect();
+        for &(i, j) in &edges {
+            if i as usize >= n || j as usize >= n {
+                return Err(EdgeError::OutOfRange {
+                    edge: (i, j),
+                    num_points: n,
+                });
+            }
+            if i == j {
+                return Err(EdgeError::Loop { vertex: i });
+            }
+            if !is_vertex[i as usize] || !is_vertex[j as usize] {
+                return Err(EdgeError::NotAVertex { edge: (i, j) });
+            }
+        }
+        Ok(Graph::from_edges(is_vertex, edges))
+    }
+
+    /// The subgraph of the edges for which `keep(k, edge)` holds, `k` being
+    /// the edge's position in [`Graph::edges`]. O(E).
+    pub fn filter(&self, mut keep: impl FnMut(usize, (u32, u32)) -> bool) -> Graph {
+        let edges = self
+            .edges
+            .iter()
+            .enumerate()
+            .filter(|&(k, &e)| keep(k, e))
+            .map(|(_, &e)| e)
+            .collect();
+        Graph {
+            is_vertex: self.is_vertex.clone(),
+            edges,
+        }
+    }
+
     /// A graph from any list of edges over `is_vertex.len()` input indices:
     /// each pair is normalised to `i < j`, sorted and deduplicated.
     ///
@@ -123,6 +272,22 @@ impl Graph {
             .sum()
     }
 
+    /// Vertices, edges, components, isolated vertices and the largest
+    /// degree, in O((n + E) α(n)). ([`Graph::total_length`] needs the points.)
+    pub fn stats(&self) -> GraphStats {
+        let degrees = self.degrees();
+        let isolated = (0..self.num_points())
+            .filter(|&i| self.is_vertex[i] && degrees[i] == 0)
+            .count();
+        GraphStats {
+            vertices: self.num_vertices(),
+            edges: self.len(),
+            components: self.components(),
+            isolated,
+            max_degree: degrees.into_iter().max().unwrap_or(0) as usize,
+        }
+    }
+
     /// The degree of every input index (0 for duplicates).
     pub fn degrees(&self) -> Vec<u32> {
         let mut d = vec![0u32; self.num_points()];
@@ -157,16 +322,9 @@ impl Graph {
     /// Number of connected components over the distinct points (an isolated
     /// point is a component). Union–find, O((n + E) α(n)).
     pub fn components(&self) -> usize {
-        let labels = self.component_labels();
-        let mut seen = vec![false; self.num_points()];
-        let mut count = 0;
-        for l in labels.into_iter().flatten() {
-            if !seen[l as usize] {
-                seen[l as usize] = true;
-                count += 1;
-            }
-        }
-        count
+        let mut uf = crate::unionfind::UnionFind::new(self.num_points());
+        let joins = self.edges.iter().filter(|&&(i, j)| uf.union(i, j)).count();
+        self.num_vertices() - joins
     }
 
     /// Per input index: the component label (the smallest input index in
@@ -337,6 +495,43 @@ mod tests {
         assert_eq!(adj.neighbors(0), &[1, 4]);
         assert_eq!(adj.neighbors(1), &[0, 4]);
         assert_eq!(adj.degree(2), 1);
+    }
+
+    #[test]
+    fn new_validates_and_normalises() {
+        assert_eq!(
+            Graph::new(3, [(2, 1), (1, 2), (0, 2)]).unwrap().edges(),
+            &[(0, 2), (1, 2)]
+        );
+        assert_eq!(
+            Graph::new(2, [(0, 2)]),
+            Err(EdgeError::OutOfRange {
+                edge: (0, 2),
+                num_points: 2
+            })
+        );
+        assert_eq!(Graph::new(2, [(1, 1)]), Err(EdgeError::Loop { vertex: 1 }));
+        assert_eq!(
+            Graph::with_vertices(vec![true, false], [(0, 1)]),
+            Err(EdgeError::NotAVertex { edge: (0, 1) })
+        );
+    }
+
+    #[test]
+    fn stats_count_isolated_vertices_and_components() {
+        let x = Graph::with_vertices(vec![true, true, true, false, true], [(0, 1)]).unwrap();
+        let s = x.stats();
+        assert_eq!(
+            s,
+            GraphStats {
+                vertices: 4,
+                edges: 1,
+                components: 3,
+                isolated: 2,
+                max_degree: 1,
+            }
+        );
+        assert_eq!(s.components_with_edges(), 1);
     }
 
     #[test]

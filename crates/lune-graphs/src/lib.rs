@@ -87,13 +87,14 @@ pub use crust::crust;
 pub use delaunay::delaunay;
 pub use emst::emst;
 pub use gabriel::gabriel;
-pub use graph::{Adjacency, Graph};
+pub use graph::{Adjacency, EdgeError, Graph, GraphStats};
 pub use hierarchy::{hierarchy, Certificate, Inclusion};
 pub use kind::{build, GraphKind};
 pub use nn_crust::nn_crust;
 pub use nng::nng;
 pub use proximity::{proximity_graphs, ProximityGraphs};
 pub use rng::rng;
+pub use unionfind::UnionFind;
 pub use urquhart::urquhart;
 
 use core::fmt;

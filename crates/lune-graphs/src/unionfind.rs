@@ -4,7 +4,7 @@
 /// Disjoint sets over `0..n`, `n < 2^31`, in ONE array: `parent[x]` is the
 /// parent of `x`, or, for a root, `ROOT + rank` (the rank bounds the height
 /// of the tree, below 32). A union touches each root once, not twice.
-pub(crate) struct UnionFind {
+pub struct UnionFind {
     parent: Vec<u32>,
 }
 
@@ -12,7 +12,8 @@ pub(crate) struct UnionFind {
 const ROOT: u32 = 1 << 31;
 
 impl UnionFind {
-    pub(crate) fn new(n: usize) -> Self {
+    /// `n` singleton sets `{0}, …, {n-1}`.
+    pub fn new(n: usize) -> Self {
         debug_assert!(
             n < ROOT as usize,
             "union-find over fewer than 2^31 elements"
@@ -25,13 +26,13 @@ impl UnionFind {
     /// The entry of `x` (a read with no effect: to bring it into the cache
     /// ahead of [`Self::union`]).
     #[inline]
-    pub(crate) fn peek(&self, x: u32) -> u32 {
+    pub fn peek(&self, x: u32) -> u32 {
         self.parent[x as usize]
     }
 
     /// The root of `x`'s set (path halving on the way).
     #[inline]
-    pub(crate) fn find(&mut self, mut x: u32) -> u32 {
+    pub fn find(&mut self, mut x: u32) -> u32 {
         loop {
             let p = self.parent[x as usize];
             if p >= ROOT {
@@ -48,7 +49,7 @@ impl UnionFind {
 
     /// Join the sets of `a` and `b`; `false` if they were already one set.
     #[inline]
-    pub(crate) fn union(&mut self, a: u32, b: u32) -> bool {
+    pub fn union(&mut self, a: u32, b: u32) -> bool {
         let (mut ra, mut rb) = (self.find(a), self.find(b));
         if ra == rb {
             return false;

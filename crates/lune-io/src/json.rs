@@ -87,12 +87,22 @@ pub fn write_triangulation_json<W: Write + ?Sized>(
 pub fn write_graph_json<W: Write + ?Sized>(
     w: &mut W,
     points: &[Point],
-    edges: &[[u32; 2]],
+    edges: &[(u32, u32)],
 ) -> io::Result<()> {
     w.write_all(b"{\"points\":")?;
     write_points(w, points)?;
-    w.write_all(b",\"edges\":")?;
-    write_tuples(w, edges)?;
+    w.write_all(b",\"edges\":[")?;
+    for (k, &(i, j)) in edges.iter().enumerate() {
+        if k > 0 {
+            w.write_all(b",")?;
+        }
+        w.write_all(b"[")?;
+        write_u32(w, i)?;
+        w.write_all(b",")?;
+        write_u32(w, j)?;
+        w.write_all(b"]")?;
+    }
+    w.write_all(b"]")?;
     w.write_all(b"}\n")
 }
 
@@ -100,8 +110,8 @@ pub fn write_graph_json<W: Write + ?Sized>(
 ///
 /// # Errors
 /// The writer's error.
-pub fn write_edges<W: Write + ?Sized>(w: &mut W, edges: &[[u32; 2]]) -> io::Result<()> {
-    for &[i, j] in edges {
+pub fn write_edges<W: Write + ?Sized>(w: &mut W, edges: &[(u32, u32)]) -> io::Result<()> {
+    for &(i, j) in edges {
         write_u32(w, i)?;
         w.write_all(b" ")?;
         write_u32(w, j)?;
@@ -204,7 +214,7 @@ mod tests {
                 .filter(|p| p.is_finite())
                 .collect();
             let mut buf = Vec::new();
-            write_graph_json(&mut buf, &pts, &[[0, 1]]).expect("write to a Vec");
+            write_graph_json(&mut buf, &pts, &[(0, 1)]).expect("write to a Vec");
             let v: serde_json::Value = serde_json::from_slice(&buf).expect("valid JSON");
             let back = v["points"].as_array().expect("points array");
             proptest::prop_assert_eq!(back.len(), pts.len());
@@ -239,7 +249,7 @@ mod tests {
     #[test]
     fn edges_format_one_pair_per_line() -> io::Result<()> {
         let mut buf = Vec::new();
-        write_edges(&mut buf, &[[0, 3], [2, 10]])?;
+        write_edges(&mut buf, &[(0, 3), (2, 10)])?;
         assert_eq!(buf, b"0 3\n2 10\n");
         Ok(())
     }

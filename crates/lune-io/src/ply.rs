@@ -23,21 +23,6 @@ pub struct PlyCurve {
     pub edges: Vec<Edge>,
 }
 
-impl PlyCurve {
-    /// The edges as sorted `(i < j)` pairs without repeats or loops.
-    pub fn normalized_edges(&self) -> Vec<Edge> {
-        let mut e: Vec<Edge> = self
-            .edges
-            .iter()
-            .filter(|(a, b)| a != b)
-            .map(|&(a, b)| (a.min(b), a.max(b)))
-            .collect();
-        e.sort_unstable();
-        e.dedup();
-        e
-    }
-}
-
 /// What went wrong reading a PLY file, with its 1-based line.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct PlyError {
@@ -284,7 +269,6 @@ mod tests {
             ]
         );
         assert_eq!(c.edges, vec![(0, 1), (1, 2), (2, 0)]);
-        assert_eq!(c.normalized_edges(), vec![(0, 1), (0, 2), (1, 2)]);
     }
 
     #[test]

@@ -55,7 +55,7 @@ use core::fmt;
 use lune_delaunay::{triangulate, Algorithm, BBox, Triangulation, TriangulationError, VertexId};
 use lune_predicates::{compare_circumradius, compare_distance, Point};
 
-use crate::Edge;
+use lune_graphs::Graph;
 
 /// How the cells of hull sites enter `d_i` (see the module docs).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -101,7 +101,7 @@ impl fmt::Display for HullPolicy {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DeletedEdge {
     /// The edge `(i, j)`, `i < j`, input indices.
-    pub edge: Edge,
+    pub edge: (u32, u32),
     /// `|p_i p_j|`.
     pub length: f64,
     /// `d_i` (largest distance from `p_i` to its cell's vertices).
@@ -113,13 +113,22 @@ pub struct DeletedEdge {
 /// What [`cr`] returns.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CrOutput {
-    /// The kept edges, `(i < j)`, sorted (input indices).
-    pub edges: Vec<Edge>,
+    /// The kept RNG edges (input indices).
+    pub graph: Graph,
     /// The deleted RNG edges with their reasons, sorted by edge.
     pub deleted: Vec<DeletedEdge>,
     /// `d_i` per input index as an `f64` (display only): `∞` where the site
     /// keeps its edges by the policy, `NaN` for a duplicate.
     pub d: Vec<f64>,
+}
+
+#[cfg(test)]
+impl CrOutput {
+    /// The kept edges as `usize` pairs, for comparing with the oracles.
+    pub(crate) fn edge_list(&self) -> Vec<crate::Edge> {
+        let e = self.graph.edges();
+        e.iter().map(|&(i, j)| (i as usize, j as usize)).collect()
+    }
 }
 
 /// Why CR could not run.
@@ -160,15 +169,65 @@ pub(crate) fn circumradius2_f64(a: Point, b: Point, c: Point) -> f64 {
     }
 }
 
-/// Per site: how `d_i < L` is decided.
-enum Cell {
-    /// `d_i = ∞`: never below any length.
+/// A site's Voronoi cell as the hull policy reads it: the one interpretation
+/// of [`HullPolicy`], shared by CR (`d_i`, the farthest cell vertex) and
+/// CRWN's `rho` (the nearest).
+pub(crate) enum Cell {
+    /// No cell vertex counts: `d_i = ∞`, never below any length.
     Infinite,
-    /// The triangles `(i, a, b)` at the site, the one with the largest
-    /// approximate circumradius first.
+    /// The triangles `(i, a, b)` at the site: the cell's vertices are their
+    /// circumcentres.
     Triangles(Vec<(VertexId, VertexId)>),
-    /// Corners of the clipped cell (constructed), the farthest first.
+    /// Corners of the clipped cell (constructed).
     Corners(Vec<Point>),
+}
+
+/// The cells of a triangulation's sites under a hull policy.
+pub(crate) struct Cells<'t> {
+    t: &'t Triangulation,
+    hull: HullPolicy,
+    clip: Option<(lune_delaunay::Voronoi<'t>, BBox)>,
+}
+
+impl<'t> Cells<'t> {
+    pub(crate) fn new(t: &'t Triangulation, hull: HullPolicy) -> Cells<'t> {
+        let clip = match hull {
+            HullPolicy::Clip => BBox::of_points(t.points()).map(|b| (t.voronoi(), b.expanded(0.1))),
+            _ => None,
+        };
+        Cells { t, hull, clip }
+    }
+
+    /// The cell of site `v`; [`Cell::Infinite`] when it has no vertex that counts.
+    pub(crate) fn cell(&self, v: VertexId) -> Cell {
+        let t = self.t;
+        let cell = match (self.hull, &self.clip) {
+            (HullPolicy::Clip, Some((vor, b))) => Cell::Corners(vor.clip(v, *b)),
+            (HullPolicy::Infinite, _) if t.is_hull_vertex(v) => Cell::Infinite,
+            (HullPolicy::Clip, None) => Cell::Infinite,
+            _ => Cell::Triangles(t.triangles_around(v).collect()),
+        };
+        match &cell {
+            Cell::Corners(c) if c.is_empty() => Cell::Infinite,
+            Cell::Triangles(c) if c.is_empty() => Cell::Infinite,
+            _ => cell,
+        }
+    }
+
+    /// The `f64` distances from site `v` to its cell's vertices (inexact
+    /// constructions, for display and for `rho`), in the cell's order.
+    pub(crate) fn distances(&self, v: VertexId, cell: &Cell) -> Vec<f64> {
+        let t = self.t;
+        let p = t.point(v);
+        match cell {
+            Cell::Infinite => Vec::new(),
+            Cell::Triangles(tris) => tris
+                .iter()
+                .map(|&(a, b)| circumradius2_f64(p, t.point(a), t.point(b)).sqrt())
+                .collect(),
+            Cell::Corners(cs) => cs.iter().map(|q| (q.x - p.x).hypot(q.y - p.y)).collect(),
+        }
+    }
 }
 
 /// CR on the points: triangulates ([`Algorithm::DivideAndConquer`]), then [`cr`].
@@ -201,61 +260,36 @@ pub fn cr_points(points: &[Point], hull: HullPolicy) -> Result<CrOutput, CrError
 ///     .collect();
 /// let t = triangulate(&pts, Algorithm::default())?;
 /// let out = cr(&t, HullPolicy::Finite);
-/// assert_eq!(out.edges.len(), 12);
+/// assert_eq!(out.graph.len(), 12);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn cr(t: &Triangulation, hull: HullPolicy) -> CrOutput {
     let rng = lune_graphs::rng(t);
     let n = t.points().len();
-    let clip_box = match hull {
-        HullPolicy::Clip => BBox::of_points(t.points()).map(|b| b.expanded(0.1)),
-        _ => None,
-    };
-    let voronoi = clip_box.map(|_| t.voronoi());
+    let policy = Cells::new(t, hull);
     let mut d = vec![f64::NAN; n];
     let mut cells: Vec<Option<Cell>> = (0..n).map(|_| None).collect();
+    // The cell of `v` with its farthest vertex first (the likeliest to decide
+    // `d_v >= L` at once), and `d_v` for display.
     let cell_of = |v: usize, d: &mut Vec<f64>| -> Cell {
         let vid = VertexId::from_index(v);
-        let p = t.point(vid);
-        match hull {
-            HullPolicy::Clip => {
-                let vor = voronoi.as_ref().expect("clip has a diagram");
-                let mut corners = vor.clip(vid, clip_box.expect("clip has a box"));
-                let dist = |q: &Point| (q.x - p.x).hypot(q.y - p.y);
-                if let Some(k) = (0..corners.len())
-                    .max_by(|&a, &b| dist(&corners[a]).total_cmp(&dist(&corners[b])))
-                {
-                    corners.swap(0, k);
-                    d[v] = dist(&corners[0]);
-                    Cell::Corners(corners)
-                } else {
-                    d[v] = f64::INFINITY;
-                    Cell::Infinite
-                }
+        let mut cell = policy.cell(vid);
+        let dist = policy.distances(vid, &cell);
+        match (
+            &mut cell,
+            dist.iter().enumerate().max_by(|a, b| a.1.total_cmp(b.1)),
+        ) {
+            (Cell::Triangles(c), Some((k, &m))) => {
+                c.swap(0, k);
+                d[v] = m;
             }
-            HullPolicy::Infinite if t.is_hull_vertex(vid) => {
-                d[v] = f64::INFINITY;
-                Cell::Infinite
+            (Cell::Corners(c), Some((k, &m))) => {
+                c.swap(0, k);
+                d[v] = m;
             }
-            _ => {
-                let mut tris: Vec<(VertexId, VertexId)> = t.triangles_around(vid).collect();
-                let mut best: Option<(usize, f64)> = None;
-                for (k, &(a, b)) in tris.iter().enumerate() {
-                    let r2 = circumradius2_f64(p, t.point(a), t.point(b));
-                    if best.is_none_or(|(_, m)| r2 > m) {
-                        best = Some((k, r2));
-                    }
-                }
-                if let Some((k, r2)) = best {
-                    tris.swap(0, k);
-                    d[v] = r2.sqrt();
-                    Cell::Triangles(tris)
-                } else {
-                    d[v] = f64::INFINITY;
-                    Cell::Infinite
-                }
-            }
+            _ => d[v] = f64::INFINITY,
         }
+        cell
     };
     let mut kept = Vec::with_capacity(rng.len());
     let mut deleted = Vec::new();
@@ -281,17 +315,17 @@ pub fn cr(t: &Triangulation, hull: HullPolicy) -> CrOutput {
                 }),
             }
         };
-        if below(i, pi) && below(j, pj) {
+        let delete = below(i, pi) && below(j, pj);
+        if delete {
             let length = (pj.x - pi.x).hypot(pj.y - pi.y);
             deleted.push(DeletedEdge {
-                edge: (i, j),
+                edge: (i as u32, j as u32),
                 length,
                 d_i: d[i],
                 d_j: d[j],
             });
-        } else {
-            kept.push((i, j));
         }
+        kept.push(!delete);
     }
     // Sites not on any RNG edge: fill d for display.
     for v in t.vertices() {
@@ -301,7 +335,7 @@ pub fn cr(t: &Triangulation, hull: HullPolicy) -> CrOutput {
         }
     }
     CrOutput {
-        edges: kept,
+        graph: rng.filter(|k, _| kept[k]),
         deleted,
         d,
     }
@@ -316,7 +350,7 @@ mod tests {
     /// CR by its definition, in exact rationals: the oracle RNG, the oracle
     /// (brute-force) Delaunay triangles as the Voronoi vertices of each cell,
     /// and the exact rational circumradius comparison.
-    fn oracle_cr(pts: &[[f64; 2]], hull: HullPolicy) -> Vec<Edge> {
+    fn oracle_cr(pts: &[[f64; 2]], hull: HullPolicy) -> Vec<crate::Edge> {
         let rng = lune_oracle::graphs::rng(pts);
         let tris = perturbed_delaunay_triangles(pts);
         let on_hull = hull_points(pts);
@@ -361,9 +395,9 @@ mod tests {
         fn cr_matches_the_exact_oracle(pts in points_strategy()) {
             for hull in [HullPolicy::Finite, HullPolicy::Infinite] {
                 let out = run(&pts, hull);
-                prop_assert_eq!(&out.edges, &oracle_cr(&pts, hull), "hull {}", hull);
+                prop_assert_eq!(&out.edge_list(), &oracle_cr(&pts, hull), "hull {}", hull);
                 let rng = lune_oracle::graphs::rng(&pts);
-                prop_assert_eq!(out.edges.len() + out.deleted.len(), rng.len());
+                prop_assert_eq!(out.edge_list().len() + out.deleted.len(), rng.len());
                 for dlt in &out.deleted {
                     prop_assert!(dlt.d_i.max(dlt.d_j) <= dlt.length * (1.0 + 1e-9));
                 }
@@ -374,27 +408,30 @@ mod tests {
         fn clip_keeps_a_subset_of_the_rng(pts in points_strategy()) {
             let out = run(&pts, HullPolicy::Clip);
             let rng = lune_oracle::graphs::rng(&pts);
-            for e in &out.edges {
+            for e in &out.edge_list() {
                 prop_assert!(rng.contains(&(e.0 as u32, e.1 as u32)));
             }
-            prop_assert_eq!(out.edges.len() + out.deleted.len(), rng.len());
+            prop_assert_eq!(out.edge_list().len() + out.deleted.len(), rng.len());
         }
     }
 
     #[test]
     fn empty_one_two_points() {
         for hull in [HullPolicy::Finite, HullPolicy::Infinite, HullPolicy::Clip] {
-            assert!(run(&[], hull).edges.is_empty());
-            assert!(run(&[[1.0, 2.0]], hull).edges.is_empty());
+            assert!(run(&[], hull).edge_list().is_empty());
+            assert!(run(&[[1.0, 2.0]], hull).edge_list().is_empty());
         }
         for hull in [HullPolicy::Finite, HullPolicy::Infinite] {
-            assert_eq!(run(&[[0.0, 0.0], [1.0, 0.0]], hull).edges, vec![(0, 1)]);
+            assert_eq!(
+                run(&[[0.0, 0.0], [1.0, 0.0]], hull).edge_list(),
+                vec![(0, 1)]
+            );
         }
         // Clip: each cell is half of the box [-0.1, 1.1] x [-0.1, 0.1]; its
         // farthest corner is sqrt(0.26) < 1 away: the edge is deleted (an
         // artefact of clipping, documented).
         let c = run(&[[0.0, 0.0], [1.0, 0.0]], HullPolicy::Clip);
-        assert!(c.edges.is_empty());
+        assert!(c.edge_list().is_empty());
         assert!((c.deleted[0].d_i - 0.26f64.sqrt()).abs() < 1e-12);
     }
 
@@ -402,7 +439,7 @@ mod tests {
     fn collinear_keeps_the_path_unless_clipped() {
         let pts = [[0.0, 0.0], [3.0, 0.0], [1.0, 0.0], [2.0, 0.0]];
         for hull in [HullPolicy::Finite, HullPolicy::Infinite] {
-            assert_eq!(run(&pts, hull).edges, vec![(0, 2), (1, 3), (2, 3)]);
+            assert_eq!(run(&pts, hull).edge_list(), vec![(0, 2), (1, 3), (2, 3)]);
         }
     }
 
@@ -411,7 +448,7 @@ mod tests {
         let pts = [[0.0, 0.0], [1.0, 0.0], [0.0, 0.0], [0.5, 0.8], [-0.0, 0.0]];
         let out = run(&pts, HullPolicy::Finite);
         assert!(out
-            .edges
+            .edge_list()
             .iter()
             .all(|&(i, j)| i != 2 && j != 2 && i != 4 && j != 4));
         assert!(out.d[2].is_nan());
@@ -437,7 +474,7 @@ mod tests {
                 .collect();
             for hull in [HullPolicy::Finite, HullPolicy::Infinite] {
                 assert_eq!(
-                    run(&pts, hull).edges,
+                    run(&pts, hull).edge_list(),
                     oracle_cr(&pts, hull),
                     "{pts:?} {hull}"
                 );
@@ -466,10 +503,13 @@ mod tests {
         // under Finite, both stay under Infinite (all three are hull sites).
         let pts = [[0.0, 0.0], [4.0, 0.0], [0.0, 3.0]];
         let f = run(&pts, HullPolicy::Finite);
-        assert!(f.edges.is_empty());
+        assert!(f.edge_list().is_empty());
         assert_eq!(f.deleted.len(), 2);
         assert_eq!(f.deleted[0].d_i, 2.5);
-        assert_eq!(run(&pts, HullPolicy::Infinite).edges, vec![(0, 1), (0, 2)]);
+        assert_eq!(
+            run(&pts, HullPolicy::Infinite).edge_list(),
+            vec![(0, 1), (0, 2)]
+        );
     }
 
     #[test]
@@ -514,7 +554,7 @@ mod tests {
         let s = p.uniform(200, 0.0, 1).unwrap();
         for hull in [HullPolicy::Finite, HullPolicy::Infinite, HullPolicy::Clip] {
             let out = cr_points(&s.points, hull).unwrap();
-            assert_eq!(out.edges, s.edges, "hull {hull}");
+            assert_eq!(out.edge_list(), s.edges, "hull {hull}");
         }
     }
 

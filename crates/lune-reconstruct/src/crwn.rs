@@ -63,12 +63,12 @@
 use core::cmp::Ordering;
 use core::fmt;
 
-use lune_delaunay::{triangulate, Algorithm, BBox, Triangulation, TriangulationError};
+use lune_delaunay::{triangulate, Algorithm, Triangulation, TriangulationError};
 use lune_predicates::{
     compare_distance, compare_distance_to, compare_lengths, lexicographic, Point,
 };
 
-use crate::cr::{circumradius2_f64, cr_points, CrError, CrOutput, HullPolicy};
+use crate::cr::{cr_points, Cells, CrError, CrOutput, HullPolicy};
 
 /// Whether a point exactly on a prune circle counts as inside it.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -216,26 +216,13 @@ impl From<CrError> for CrwnError {
 /// sample counts. An `f64` construction.
 pub fn rho(t: &Triangulation, hull: HullPolicy) -> Option<f64> {
     let (mut sum, mut count) = (0.0, 0usize);
-    let clip = match hull {
-        HullPolicy::Clip => BBox::of_points(t.points()).map(|b| b.expanded(0.1)),
-        _ => None,
-    };
-    let vor = clip.map(|_| t.voronoi());
+    let cells = Cells::new(t, hull);
     for v in t.vertices() {
-        let p = t.point(v);
-        let m = match (hull, &vor, clip) {
-            (HullPolicy::Clip, Some(vor), Some(b)) => vor
-                .clip(v, b)
-                .iter()
-                .map(|q| (q.x - p.x).hypot(q.y - p.y))
-                .fold(f64::INFINITY, f64::min),
-            (HullPolicy::Infinite, _, _) if t.is_hull_vertex(v) => f64::INFINITY,
-            _ => t
-                .triangles_around(v)
-                .map(|(a, b)| circumradius2_f64(p, t.point(a), t.point(b)))
-                .fold(f64::INFINITY, f64::min)
-                .sqrt(),
-        };
+        let cell = cells.cell(v);
+        let m = cells
+            .distances(v, &cell)
+            .into_iter()
+            .fold(f64::INFINITY, f64::min);
         if m.is_finite() {
             sum += m;
             count += 1;
@@ -1122,7 +1109,7 @@ mod tests {
                     let cr = cr_points(&filtered.points, hull).unwrap();
                     let whole = CrwnOutput { filtered, cr };
                     assert_eq!(crwn(pts, &params).unwrap(), whole, "input {k} {hull:?}");
-                    assert!(!whole.cr.edges.is_empty(), "input {k}");
+                    assert!(!whole.cr.edge_list().is_empty(), "input {k}");
                     assert_eq!(crwn_on(&t, &params).unwrap(), whole, "input {k} {hull:?}");
                 }
             }
@@ -1137,7 +1124,7 @@ mod tests {
     #[test]
     fn degenerate_inputs_are_well_defined() {
         let none = crwn(&[], &CrwnParams::default()).unwrap();
-        assert!(none.filtered.points.is_empty() && none.cr.edges.is_empty());
+        assert!(none.filtered.points.is_empty() && none.cr.edge_list().is_empty());
         let one = crwn(&[Point::new(1.0, 1.0)], &CrwnParams::default()).unwrap();
         assert_eq!(one.filtered.points.len(), 1);
         // Collinear: no Voronoi vertex, rho undefined: identity filter.
@@ -1145,7 +1132,7 @@ mod tests {
         let l = crwn(&line, &CrwnParams::default()).unwrap();
         assert!(l.filtered.rho.is_none());
         assert_eq!(l.filtered.points, line);
-        assert_eq!(l.cr.edges.len(), 4);
+        assert_eq!(l.cr.edge_list().len(), 4);
         let dup = [
             Point::new(0.0, 0.0),
             Point::new(0.0, 0.0),
@@ -1182,7 +1169,7 @@ mod tests {
         .unwrap();
         let n = out.filtered.points.len();
         assert!(n < 150 && n > 40, "{n}");
-        let g = lune_workbench::metrics::graph_shape(n, &out.cr.edges);
+        let g = lune_workbench::metrics::graph_shape(n, &out.cr.edge_list());
         assert_eq!(g.components, 1);
     }
 }

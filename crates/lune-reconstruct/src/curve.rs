@@ -84,13 +84,13 @@
 use core::cmp::Ordering;
 
 use lune_delaunay::{triangulate, Algorithm, Triangulation, VertexId};
-use lune_graphs::Adjacency;
+use lune_graphs::{Adjacency, Graph};
 use lune_predicates::{
     angle_sign, compare_distance, compare_distance_to, compare_lengths, orient2d, Orientation,
     Point,
 };
 
-use crate::Edge;
+use crate::{Edge, Reconstruction};
 
 /// The long-edge ratio of steps 3 and 4 (a power of two, so the scaled
 /// comparison is exact).
@@ -240,11 +240,18 @@ fn too_long(pts: &[Point], adj: &Deg2, p: usize, r: usize, ratio: f64) -> Option
 ///     .map(|i| { let a = i as f64 * std::f64::consts::TAU / 16.0; Point::new(a.cos(), a.sin()) })
 ///     .collect();
 /// let t = triangulate(&pts, Algorithm::default())?;
-/// let e = lune_reconstruct::curve::curve(&t);
-/// assert_eq!(e.len(), 16);
+/// let g = lune_reconstruct::curve::curve(&t);
+/// assert_eq!((g.len(), g.max_degree()), (16, 2));
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-pub fn curve(t: &Triangulation) -> Vec<Edge> {
+pub fn curve(t: &Triangulation) -> Graph {
+    let edges = curve_edges(t);
+    Graph::on(t, edges.iter().map(|&(i, j)| (i as u32, j as u32)))
+        .expect("curve invariant: edges join distinct input vertices")
+}
+
+/// The edges of [`curve`] over input indices, `(i < j)`, sorted.
+fn curve_edges(t: &Triangulation) -> Vec<Edge> {
     let mut adj = capped(t);
     // 4. End matching.
     match_ends(t, &mut adj, false);
@@ -446,13 +453,23 @@ fn match_ends(t: &Triangulation, adj: &mut Deg2, every_end: bool) -> u32 {
 /// # Errors
 /// [`CurveError::Triangulation`] when lune-delaunay refuses the points
 /// (non-finite or out-of-domain coordinates).
-pub fn curve_points(points: &[Point]) -> Result<Vec<Edge>, CurveError> {
+pub fn curve_points(points: &[Point]) -> Result<Graph, CurveError> {
+    if points.is_empty() {
+        return Ok(Reconstruction::default().graph);
+    }
+    let t = triangulate(points, Algorithm::DivideAndConquer)
+        .map_err(|e| CurveError::Triangulation(e.to_string()))?;
+    Ok(curve(&t))
+}
+
+/// [`curve_points`]' edges as pairs (empty for no points).
+fn curve_point_edges(points: &[Point]) -> Result<Vec<Edge>, CurveError> {
     if points.is_empty() {
         return Ok(Vec::new());
     }
     let t = triangulate(points, Algorithm::DivideAndConquer)
         .map_err(|e| CurveError::Triangulation(e.to_string()))?;
-    Ok(curve(&t))
+    Ok(curve_edges(&t))
 }
 
 /// Smallest neighbourhood of the projection of [`denoise`] (`p` and 4
@@ -984,15 +1001,15 @@ pub use crate::smooth::{CV_POSITIONS, MAX_HALF_WINDOW, MIN_HALF_WINDOW};
 ///         Point::new(r * a.cos(), r * a.sin())
 ///     })
 ///     .collect();
-/// let (q, e) = lune_reconstruct::curve::curve_noisy(&pts)?;
-/// assert_eq!(e.len(), q.len()); // one closed polygon
+/// let r = lune_reconstruct::curve::curve_noisy(&pts)?;
+/// assert_eq!(r.graph.len(), r.points.len()); // one closed polygon
 /// // The smoothing takes the points close to the unit circle.
-/// assert!(q.iter().all(|p| (p.x.hypot(p.y) - 1.0).abs() < 0.01));
+/// assert!(r.points.iter().all(|p| (p.x.hypot(p.y) - 1.0).abs() < 0.01));
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-pub fn curve_noisy(points: &[Point]) -> Result<(Vec<Point>, Vec<Edge>), CurveError> {
+pub fn curve_noisy(points: &[Point]) -> Result<Reconstruction, CurveError> {
     if points.is_empty() {
-        return Ok((Vec::new(), Vec::new()));
+        return Ok(Reconstruction::default());
     }
     let t = triangulate(points, Algorithm::DivideAndConquer)
         .map_err(|e| CurveError::Triangulation(e.to_string()))?;
@@ -1024,12 +1041,12 @@ pub fn curve_noisy(points: &[Point]) -> Result<(Vec<Point>, Vec<Edge>), CurveErr
 /// assert_eq!(curve_noisy_on(&t)?, curve_noisy(&pts)?);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-pub fn curve_noisy_on(t: &Triangulation) -> Result<(Vec<Point>, Vec<Edge>), CurveError> {
+pub fn curve_noisy_on(t: &Triangulation) -> Result<Reconstruction, CurveError> {
     if t.points().is_empty() {
-        return Ok((Vec::new(), Vec::new()));
+        return Ok(Reconstruction::default());
     }
     let (d, group) = denoise_groups(t);
-    let edges = curve_points(&d.points)?;
+    let edges = curve_point_edges(&d.points)?;
     let n = d.points.len();
     let input = t.points();
     // Each path end's one neighbour (degree counted up to 2).
@@ -1070,7 +1087,13 @@ pub fn curve_noisy_on(t: &Triangulation) -> Result<(Vec<Point>, Vec<Edge>), Curv
             c => Point::new(s.0 / f64::from(c), s.1 / f64::from(c)),
         })
         .collect();
-    Ok(crate::smooth::smooth_along(&data, &pos, &d.points, &edges))
+    let (points, edges) = crate::smooth::smooth_along(&data, &pos, &d.points, &edges);
+    let graph = Graph::new(
+        points.len(),
+        edges.iter().map(|&(i, j)| (i as u32, j as u32)),
+    )
+    .expect("curve-noisy invariant: edges join distinct new points");
+    Ok(Reconstruction { points, graph })
 }
 
 #[cfg(test)]

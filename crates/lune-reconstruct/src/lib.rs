@@ -19,5 +19,25 @@ pub use crwn::{
     crwn, crwn_filter, crwn_on, CrwnError, CrwnOutput, CrwnParams, Filtered, PruneCircle,
 };
 pub use curve::{curve, curve_noisy, curve_noisy_on, curve_points, CurveError};
-/// An undirected edge between two point indices, `i < j`.
-pub type Edge = (usize, usize);
+
+/// An undirected edge between two point indices, `i < j` (inside the algorithms).
+pub(crate) type Edge = (usize, usize);
+
+/// A reconstruction over new points (`curve-noisy`): the points and the
+/// [`Graph`](lune_graphs::Graph) over their indices.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Reconstruction {
+    /// The new points.
+    pub points: Vec<lune_predicates::Point>,
+    /// The edges over `points`.
+    pub graph: lune_graphs::Graph,
+}
+
+impl Default for Reconstruction {
+    fn default() -> Self {
+        Reconstruction {
+            points: Vec::new(),
+            graph: lune_graphs::Graph::new(0, []).expect("the empty graph"),
+        }
+    }
+}

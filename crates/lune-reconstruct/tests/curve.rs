@@ -6,12 +6,30 @@
 //! Long mode: `PROPTEST_CASES=100000 cargo test -p lune-reconstruct --test curve --release`.
 use core::cmp::Ordering;
 
-use lune_delaunay::{triangulate, Algorithm, Point, VertexId};
+use lune_delaunay::{triangulate, Algorithm, Point, Triangulation, VertexId};
 use lune_oracle::predicates::{dist2_q, dot_q, point_q, sign, PointQ};
-use lune_reconstruct::curve::{
-    curve, curve_noisy, curve_noisy_on, curve_points, denoise, CORNER_RATIO, MATCH_RATIO, RATIO,
-};
-use lune_workbench::metrics::{graph_shape, normalize};
+use lune_reconstruct::curve::{denoise, CORNER_RATIO, MATCH_RATIO, RATIO};
+use lune_reconstruct::CurveError;
+use lune_workbench::metrics::{graph_shape, normalize, pairs};
+
+// The tests compare edge lists as `usize` pairs with the oracles'.
+type Edges = Vec<(usize, usize)>;
+
+fn curve(t: &Triangulation) -> Edges {
+    pairs(&lune_reconstruct::curve(t))
+}
+
+fn curve_points(p: &[Point]) -> Result<Edges, CurveError> {
+    lune_reconstruct::curve_points(p).map(|g| pairs(&g))
+}
+
+fn curve_noisy(p: &[Point]) -> Result<(Vec<Point>, Edges), CurveError> {
+    lune_reconstruct::curve_noisy(p).map(|r| (r.points, pairs(&r.graph)))
+}
+
+fn curve_noisy_on(t: &Triangulation) -> Result<(Vec<Point>, Edges), CurveError> {
+    lune_reconstruct::curve_noisy_on(t).map(|r| (r.points, pairs(&r.graph)))
+}
 use lune_workbench::{Noise, NoiseKind, Shape};
 use num_rational::BigRational;
 use proptest::prelude::*;

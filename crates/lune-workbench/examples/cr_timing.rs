@@ -29,7 +29,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!(
         "clean n={n}: delaunay {dt:.3}s, cr {crt:.3}s (ratio {:.2}), {} edges kept",
         crt / dt,
-        o.edges.len()
+        o.graph.len()
     );
     let r = prep.uniform(n / 3, 0.0, 1)?;
     let noisy = prep

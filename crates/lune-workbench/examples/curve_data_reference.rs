@@ -22,12 +22,12 @@ use lune_io::ply;
 use lune_reconstruct::cr::HullPolicy;
 use lune_reconstruct::crwn::{crwn, CrwnParams};
 use lune_reconstruct::curve::curve_noisy;
-use lune_workbench::metrics::distances;
+use lune_workbench::metrics::{distances, pairs};
 use lune_workbench::sample::Edge;
 
 fn read(path: &PathBuf) -> Result<(Vec<Point>, Vec<Edge>), Box<dyn std::error::Error>> {
     let c = ply::read(&std::fs::read_to_string(path)?)?;
-    let e = c.normalized_edges();
+    let e = lune_workbench::metrics::normalize(&c.edges);
     Ok((c.points, e))
 }
 
@@ -63,11 +63,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 ..CrwnParams::default()
             };
             let (cp, ce) = match crwn(&np, &params) {
-                Ok(o) => (o.filtered.points, o.cr.edges),
+                Ok(o) => (o.filtered.points, pairs(&o.cr.graph)),
                 Err(_) => (Vec::new(), Vec::new()),
             };
             // As the experiment runner: a failure scores as an empty output.
-            let (lp, le) = curve_noisy(&np).unwrap_or_default();
+            let r = curve_noisy(&np).unwrap_or_default();
+            let (lp, le) = (r.points, pairs(&r.graph));
             println!(
                 "| {name} D {d} | {} | {} | {} | {} | {} |",
                 h(&np, &ne, &rp, &re),

@@ -17,7 +17,7 @@ use std::time::Instant;
 
 use lune_delaunay::{triangulate, Algorithm, Point};
 use lune_reconstruct::curve::{curve, curve_noisy, curve_points, denoise};
-use lune_workbench::sample::{Edge, Noise, NoiseKind, Shape};
+use lune_workbench::sample::{Noise, NoiseKind, Shape};
 
 /// Process CPU time (user + system) in seconds, when `/proc` has it.
 fn cpu() -> Option<f64> {
@@ -43,7 +43,7 @@ fn timed<T>(f: impl FnOnce() -> T) -> (T, f64, f64) {
 }
 
 /// FNV-1a over the bits of the points and the edges.
-fn checksum(pts: &[Point], edges: &[Edge]) -> u64 {
+fn checksum(pts: &[Point], edges: &[(u32, u32)]) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     let mut eat = |v: u64| {
         for b in v.to_le_bytes() {
@@ -97,10 +97,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         // `curve_noisy` alone, three times (for profiles).
         for _ in 0..3 {
             let (r, wt, wc) = timed(|| curve_noisy(&noisy.points));
-            let (q, e) = r?;
+            let r = r?;
             println!(
                 "curve_noisy {wt:.3}s [{wc:.2}] checksum {:016x}",
-                checksum(&q, &e)
+                checksum(&r.points, r.graph.edges())
             );
         }
         return Ok(());
@@ -129,7 +129,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         e.len()
     );
     let (r, wt, wc) = timed(|| curve_noisy(&noisy.points));
-    let (q, e) = r?;
+    let r = r?;
+    let (q, e) = (&r.points, r.graph.edges());
     // The whole call less the triangulation timed above (same points): the
     // issue's "after the triangulation" figure, its smoothing included.
     println!(
@@ -141,7 +142,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         (wc - dc) / dc,
         q.len(),
         e.len(),
-        checksum(&q, &e)
+        checksum(q, e)
     );
     Ok(())
 }

@@ -13,8 +13,7 @@
 use std::path::Path;
 
 use lune_delaunay::Point;
-use lune_reconstruct::HullPolicy;
-use lune_workbench::experiment::{median, run_files, run_instance, Algo, Expect};
+use lune_workbench::experiment::{median, parse_algo, run_files, run_instance, Expect};
 use lune_workbench::metrics::{curve_polyline, distances, graph_shape};
 use lune_workbench::{Noise, NoiseKind, Shape};
 
@@ -59,7 +58,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         args.first().copied().unwrap_or(0),
         args.get(1).copied().unwrap_or(5),
     );
-    let algos = [Algo::Crwn(HullPolicy::Finite), Algo::CurveNoisy];
+    let algos = [
+        parse_algo("crwn-finite").unwrap(),
+        parse_algo("curve-noisy").unwrap(),
+    ];
     let shapes: Vec<String> = Shape::smooth_closed()
         .iter()
         .map(|s| s.to_string())
@@ -165,11 +167,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         2,
     )?;
     let (cp, ce) = curve_polyline(&noisy.curve);
-    let (q, e) = lune_reconstruct::curve_noisy(&noisy.points)?;
+    let r = lune_reconstruct::curve_noisy(&noisy.points)?;
+    let (q, e) = (r.points, lune_workbench::metrics::pairs(&r.graph));
     let crwn = lune_reconstruct::crwn(&noisy.points, &Default::default())?;
     let hq = distances(&q, &e, &cp, &ce).map_or(f64::INFINITY, |d| d.hausdorff);
-    let hc = distances(&crwn.filtered.points, &crwn.cr.edges, &cp, &ce)
-        .map_or(f64::INFINITY, |d| d.hausdorff);
+    let hc = distances(
+        &crwn.filtered.points,
+        &lune_workbench::metrics::pairs(&crwn.cr.graph),
+        &cp,
+        &ce,
+    )
+    .map_or(f64::INFINITY, |d| d.hausdorff);
     let _: &[Point] = &q;
     println!(
         "demo default: curve-noisy H {hq:.4}, {} components; crwn H {hc:.4}",

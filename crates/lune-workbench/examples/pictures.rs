@@ -13,6 +13,7 @@ use lune_reconstruct::cr::{cr_points, HullPolicy};
 use lune_reconstruct::crwn::{crwn, CrwnParams};
 use lune_reconstruct::curve::{curve_noisy, curve_points};
 use lune_workbench::experiment::{read_points_lenient, svg_reconstruction};
+use lune_workbench::metrics::pairs;
 use lune_workbench::sample::{Noise, NoiseKind, Shape};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -41,12 +42,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let stem = name.replace('/', "-");
         let title = format!(
             "CR (hull finite) on {name}: {} kept, {} deleted",
-            o.edges.len(),
+            o.graph.len(),
             o.deleted.len()
         );
         fs::write(
             out.join(format!("cr-{stem}.svg")),
-            svg_reconstruction(&c.points, &o.edges, Some(&c.edges), &title),
+            svg_reconstruction(&c.points, &pairs(&o.graph), Some(&c.edges), &title),
         )?;
     }
     // Synthetic: rungs across a narrow gap, an open spiral, a sharp star, the figure eight.
@@ -70,7 +71,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         };
         fs::write(
             out.join(format!("cr-{name}.svg")),
-            svg_reconstruction(&s.points, &o.edges, Some(&s.edges), &title),
+            svg_reconstruction(&s.points, &pairs(&o.graph), Some(&s.edges), &title),
         )?;
     }
     // CRWN on a noisy blob: input with the truth, then the filtered reconstruction.
@@ -92,28 +93,24 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         s.points.len(),
         o.filtered.points.len(),
         o.filtered.circles.len(),
-        o.cr.edges.len()
+        o.cr.graph.len()
     );
     fs::write(
         out.join("crwn-blob.svg"),
-        svg_reconstruction(&o.filtered.points, &o.cr.edges, None, &title),
+        svg_reconstruction(&o.filtered.points, &pairs(&o.cr.graph), None, &title),
     )?;
     // Sharp corners (piecewise sample, spacing 0.3 x the shortest side): lune's curve and the RNG.
     for name in Shape::with_corners() {
         let p = Shape::named(name)?.prepare();
         let s = p.piecewise(0.3 * p.shortest_piece(), 0.3, 1)?;
-        let e = curve_points(&s.points)?;
+        let e = pairs(&curve_points(&s.points)?);
         let title = format!("curve on {name}, piecewise 0.3, {} points", s.points.len());
         fs::write(
             out.join(format!("curve-{name}.svg")),
             svg_reconstruction(&s.points, &e, Some(&s.edges), &title),
         )?;
         let t = lune_delaunay::triangulate(&s.points, lune_delaunay::Algorithm::default())?;
-        let rng: Vec<(usize, usize)> = lune_graphs::rng(&t)
-            .edges()
-            .iter()
-            .map(|&(a, b)| (a as usize, b as usize))
-            .collect();
+        let rng = pairs(&lune_graphs::rng(&t));
         let title = format!("RNG on {name}, piecewise 0.3, {} points", s.points.len());
         fs::write(
             out.join(format!("rng-{name}.svg")),
@@ -130,7 +127,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         outliers: 0,
     };
     let s = p.noisy(&r, &noise, 2)?;
-    let (q, e) = curve_noisy(&s.points)?;
+    let r = curve_noisy(&s.points)?;
+    let (q, e) = (r.points, pairs(&r.graph));
     let kept = lune_reconstruct::curve::denoise(&lune_delaunay::triangulate(
         &s.points,
         lune_delaunay::Algorithm::DivideAndConquer,
@@ -148,7 +146,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         out.join("curve-noisy-blob.svg"),
         svg_reconstruction(&q, &e, None, &title),
     )?;
-    let e0 = curve_points(&s.points)?;
+    let e0 = pairs(&curve_points(&s.points)?);
     let title = format!("curve (no denoising) on the same {} points", s.points.len());
     fs::write(
         out.join("curve-blob-thesis-noise.svg"),
@@ -173,7 +171,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let title = format!("CR on {f} ({} points, no truth)", pts.len());
         fs::write(
             out.join(format!("cr-nt-{stem}.svg")),
-            svg_reconstruction(&pts, &o.edges, None, &title),
+            svg_reconstruction(&pts, &pairs(&o.graph), None, &title),
         )?;
     }
     Ok(())

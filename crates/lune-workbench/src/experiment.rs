@@ -20,75 +20,68 @@ use lune_predicates::Point;
 
 use crate::metrics::{self, Evaluation};
 use crate::sample::{Edge, Noise, NoiseKind, SampleError, Shape};
-use lune_reconstruct::{cr, HullPolicy};
-use lune_reconstruct::{crwn_on, CrwnParams};
+use lune_methods::Spec;
+use lune_reconstruct::HullPolicy;
 
-/// An algorithm of the comparison.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Algo {
-    /// CR with a hull policy.
-    Cr(HullPolicy),
-    /// CRWN then CR (default options, this hull policy).
-    Crwn(HullPolicy),
-    /// Crust (Amenta–Bern–Eppstein).
-    Crust,
-    /// NN-crust (Dey–Kumar).
-    NnCrust,
-    /// Conservative crust (Dey–Mehlhorn–Ramos).
-    ConservativeCrust,
-    /// The RNG itself.
-    Rng,
-    /// The Gabriel graph itself.
-    Gabriel,
-    /// lune's own method ([`lune_reconstruct::curve::curve`]).
-    Curve,
-    /// lune's own noisy method ([`lune_reconstruct::curve::curve_noisy`]).
-    CurveNoisy,
+/// A method of the experiment: a row of the method table with its
+/// parameters ([`lune_methods::Spec`]); its CSV name is [`Spec::label`].
+pub type Algo = Spec;
+
+/// The standard comparison, by label, in the order of the CSV rows.
+const STANDARD: [&str; 11] = [
+    "cr-finite",
+    "cr-infinite",
+    "cr-clip",
+    "crwn-finite",
+    "crust",
+    "nn-crust",
+    "cons-crust",
+    "rng",
+    "gabriel",
+    "curve",
+    "curve-noisy",
+];
+
+/// Every method of the standard comparison.
+pub fn standard_algos() -> Vec<Algo> {
+    STANDARD
+        .iter()
+        .map(|l| parse_algo(l).expect("the standard comparison names methods of the table"))
+        .collect()
 }
 
-impl Algo {
-    /// Every algorithm of the standard comparison.
-    pub fn all() -> Vec<Algo> {
-        vec![
-            Algo::Cr(HullPolicy::Finite),
-            Algo::Cr(HullPolicy::Infinite),
-            Algo::Cr(HullPolicy::Clip),
-            Algo::Crwn(HullPolicy::Finite),
-            Algo::Crust,
-            Algo::NnCrust,
-            Algo::ConservativeCrust,
-            Algo::Rng,
-            Algo::Gabriel,
-            Algo::Curve,
-            Algo::CurveNoisy,
-        ]
-    }
+/// The method of a label: a table label, with a hull policy for methods
+/// that take one (`cr-clip`, `cons-crust`), or any name `lune graph` takes
+/// (`beta=1.5`).
+pub fn parse_algo(label: &str) -> Option<Algo> {
+    lune_methods::methods()
+        .iter()
+        .filter_map(|m| Spec::named(m.name).ok())
+        .flat_map(|spec| {
+            [HullPolicy::Finite, HullPolicy::Infinite, HullPolicy::Clip]
+                .into_iter()
+                .map(move |h| spec.with_hull(h).unwrap_or(spec))
+        })
+        .find(|spec| spec.label() == label)
+        .or_else(|| label.parse().ok())
+}
 
-    /// Short name (as in CSV and tables).
-    pub fn name(self) -> String {
-        match self {
-            Algo::Cr(h) => format!("cr-{h}"),
-            Algo::Crwn(h) => format!("crwn-{h}"),
-            Algo::Crust => "crust".into(),
-            Algo::NnCrust => "nn-crust".into(),
-            Algo::ConservativeCrust => "cons-crust".into(),
-            Algo::Rng => "rng".into(),
-            Algo::Gabriel => "gabriel".into(),
-            Algo::Curve => "curve".into(),
-            Algo::CurveNoisy => "curve-noisy".into(),
+/// Every label [`parse_algo`] knows without a parameter.
+pub fn algo_labels() -> Vec<String> {
+    let mut v: Vec<String> = Vec::new();
+    for m in lune_methods::methods() {
+        let Ok(spec) = Spec::named(m.name) else {
+            v.push(m.syntax());
+            continue;
+        };
+        for h in [HullPolicy::Finite, HullPolicy::Infinite, HullPolicy::Clip] {
+            let l = spec.with_hull(h).unwrap_or(spec).label();
+            if !v.contains(&l) {
+                v.push(l);
+            }
         }
     }
-
-    /// Parses a [`Algo::name`].
-    pub fn parse(s: &str) -> Option<Algo> {
-        Algo::all()
-            .into_iter()
-            .chain([
-                Algo::Crwn(HullPolicy::Infinite),
-                Algo::Crwn(HullPolicy::Clip),
-            ])
-            .find(|a| a.name() == s)
-    }
+    v
 }
 
 /// One scored run.
@@ -152,43 +145,26 @@ impl Default for Config {
             per_sample: 1,
             noise_kind: NoiseKind::Normal,
             seeds: 5,
-            algos: Algo::all(),
+            algos: standard_algos(),
         }
     }
 }
 
 /// Runs one algorithm on points with truth edges; returns its output points
-/// and edges, and its time.
+/// and edges (none when it fails), and its time.
 fn run_algo(algo: Algo, t: &Triangulation, pts: &[Point]) -> (Vec<Point>, Vec<Edge>, f64) {
     let start = Instant::now();
-    let conv = |g: &lune_graphs::Graph| {
-        g.edges()
-            .iter()
-            .map(|&(a, b)| (a as usize, b as usize))
-            .collect::<Vec<_>>()
-    };
-    let (p, e) = match algo {
-        Algo::Cr(h) => (pts.to_vec(), cr(t, h).edges),
-        Algo::Crwn(h) => match crwn_on(
-            t,
-            &CrwnParams {
-                hull: h,
-                ..CrwnParams::default()
-            },
-        ) {
-            Ok(o) => (o.filtered.points, o.cr.edges),
-            Err(_) => (Vec::new(), Vec::new()),
-        },
-        Algo::Crust => (
-            pts.to_vec(),
-            lune_graphs::crust(t).map(|g| conv(&g)).unwrap_or_default(),
+    let (p, e) = match algo.run(t) {
+        Ok(out) => (
+            out.points.unwrap_or_else(|| pts.to_vec()),
+            out.graph
+                .edges()
+                .iter()
+                .map(|&(a, b)| (a as usize, b as usize))
+                .collect(),
         ),
-        Algo::NnCrust => (pts.to_vec(), conv(&lune_graphs::nn_crust(t))),
-        Algo::ConservativeCrust => (pts.to_vec(), conv(&lune_graphs::conservative_crust(t))),
-        Algo::Rng => (pts.to_vec(), conv(&lune_graphs::rng(t))),
-        Algo::Gabriel => (pts.to_vec(), conv(&lune_graphs::gabriel(t))),
-        Algo::Curve => (pts.to_vec(), lune_reconstruct::curve::curve(t)),
-        Algo::CurveNoisy => lune_reconstruct::curve::curve_noisy_on(t).unwrap_or_default(),
+        Err(_) if algo.method().new_points => (Vec::new(), Vec::new()),
+        Err(_) => (pts.to_vec(), Vec::new()),
     };
     (p, e, start.elapsed().as_secs_f64())
 }
@@ -246,7 +222,7 @@ pub fn run_instance(
         let mut eval = metrics::evaluate(&op, &oe, pts, &truth);
         let (cp, ce) = curve.unwrap_or((pts, &truth));
         eval.distances = metrics::distances(&op, &oe, cp, ce);
-        let topological = expect.is_some() || matches!(algo, Algo::Crwn(_) | Algo::CurveNoisy);
+        let topological = expect.is_some() || algo.method().new_points;
         let success = match eval.edges {
             Some(s) if !topological => s.exact,
             _ => {
@@ -267,7 +243,7 @@ pub fn run_instance(
             noise,
             per_sample: 1,
             seed,
-            algo: algo.name(),
+            algo: algo.label(),
             n: pts.len(),
             success,
             eval,
@@ -792,7 +768,7 @@ mod tests {
         let mut calls = 0;
         let rows = run_synthetic(&config, &mut |_, _| calls += 1).unwrap();
         assert_eq!(calls, 16);
-        assert_eq!(rows.len(), 16 * Algo::all().len());
+        assert_eq!(rows.len(), 16 * standard_algos().len());
         // A dense clean circle: CR (finite) reconstructs it, the RNG holds the truth.
         let r = rows
             .iter()
@@ -806,8 +782,8 @@ mod tests {
         assert!(md.lines().count() == 2 + 4);
         assert!(svg_chart(&rows, "t").contains("<polyline"));
         assert_eq!(csv(&rows).lines().count(), rows.len() + 1);
-        for a in Algo::all() {
-            assert_eq!(Algo::parse(&a.name()), Some(a));
+        for a in standard_algos() {
+            assert_eq!(parse_algo(&a.label()), Some(a));
         }
     }
 
@@ -817,7 +793,7 @@ mod tests {
             shapes: vec!["square".into(), "zigzag".into()],
             eps: vec![0.3],
             seeds: 1,
-            algos: vec![Algo::Rng, Algo::Curve],
+            algos: vec![parse_algo("rng").unwrap(), parse_algo("curve").unwrap()],
             ..Config::default()
         };
         let rows = run_synthetic(&config, &mut |_, _| {}).unwrap();
@@ -838,9 +814,9 @@ mod tests {
             noise_kind: NoiseKind::Disk,
             seeds: 2,
             algos: vec![
-                Algo::Crwn(HullPolicy::Finite),
-                Algo::Curve,
-                Algo::CurveNoisy,
+                parse_algo("crwn-finite").unwrap(),
+                parse_algo("curve").unwrap(),
+                parse_algo("curve-noisy").unwrap(),
             ],
         };
         let rows = run_synthetic(&config, &mut |_, _| {}).unwrap();

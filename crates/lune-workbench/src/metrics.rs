@@ -87,16 +87,34 @@ pub struct Evaluation {
     pub distances: Option<Distances>,
 }
 
-/// Normalises edges to sorted `(i < j)` pairs without repeats or loops.
-pub fn normalize(edges: &[Edge]) -> Vec<Edge> {
-    let mut e: Vec<Edge> = edges
+/// The edges of a [`Graph`](lune_graphs::Graph) as this module's `usize` pairs.
+pub fn pairs(g: &lune_graphs::Graph) -> Vec<Edge> {
+    g.edges()
         .iter()
-        .filter(|(a, b)| a != b)
-        .map(|&(a, b)| (a.min(b), a.max(b)))
-        .collect();
-    e.sort_unstable();
-    e.dedup();
-    e
+        .map(|&(i, j)| (i as usize, j as usize))
+        .collect()
+}
+
+/// Normalises edges to sorted `(i < j)` pairs without repeats or loops
+/// (loops dropped, then [`Graph::new`](lune_graphs::Graph::new)'s normalisation).
+pub fn normalize(edges: &[Edge]) -> Vec<Edge> {
+    let n = edges.iter().map(|&(a, b)| a.max(b) + 1).max().unwrap_or(0);
+    pairs(&graph(n, edges))
+}
+
+/// The graph on `n` points of `edges` (loops dropped).
+///
+/// # Panics
+/// For an index `>= n` (a caller bug: files are validated first).
+fn graph(n: usize, edges: &[Edge]) -> lune_graphs::Graph {
+    lune_graphs::Graph::new(
+        n,
+        edges
+            .iter()
+            .filter(|(a, b)| a != b)
+            .map(|&(a, b)| (a as u32, b as u32)),
+    )
+    .unwrap_or_else(|e| panic!("metrics: {e}"))
 }
 
 /// Compares two edge sets (normalised first).
@@ -133,36 +151,13 @@ pub fn edge_score(output: &[Edge], truth: &[Edge]) -> EdgeScore {
 
 /// Components, isolated points and degrees of the graph on `n` points.
 pub fn graph_shape(n: usize, edges: &[Edge]) -> GraphShape {
-    let e = normalize(edges);
-    let mut deg = vec![0usize; n];
-    let mut parent: Vec<usize> = (0..n).collect();
-    fn find(p: &mut [usize], mut x: usize) -> usize {
-        while p[x] != x {
-            p[x] = p[p[x]];
-            x = p[x];
-        }
-        x
-    }
-    for &(a, b) in &e {
-        deg[a] += 1;
-        deg[b] += 1;
-        let (ra, rb) = (find(&mut parent, a), find(&mut parent, b));
-        if ra != rb {
-            parent[ra] = rb;
-        }
-    }
-    let mut components = 0;
-    for (v, &dv) in deg.iter().enumerate() {
-        if dv > 0 && find(&mut parent, v) == v {
-            components += 1;
-        }
-    }
-    let max_degree = deg.iter().copied().max().unwrap_or(0);
+    let g = graph(n, edges);
+    let s = g.stats();
     GraphShape {
-        components,
-        isolated: deg.iter().filter(|&&d| d == 0).count(),
-        max_degree,
-        degree_at_most_2: max_degree <= 2,
+        components: s.components_with_edges(),
+        isolated: s.isolated,
+        max_degree: s.max_degree,
+        degree_at_most_2: s.max_degree <= 2,
     }
 }
 

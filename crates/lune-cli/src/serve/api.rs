@@ -15,7 +15,7 @@
 
 use std::fmt;
 
-use lune_graphs::{GraphError, GraphKind};
+use lune_methods::Spec;
 pub use lune_reconstruct::HullPolicy;
 use serde_json::Value;
 
@@ -26,9 +26,6 @@ pub const MAX_BODY_BYTES: usize = 16 << 20;
 pub const MAX_POINTS: usize = 200_000;
 /// Largest number of layers in one request.
 pub const MAX_LAYERS: usize = 32;
-/// Largest `beta` accepted (`lune-graphs` accepts up to 2^64; the page's
-/// slider goes to 3).
-pub const MAX_BETA: f64 = 1e6;
 
 /// A request the server refuses, or a computation that failed.
 #[derive(Clone, Debug, PartialEq)]
@@ -72,61 +69,26 @@ impl std::error::Error for ApiError {}
 pub enum Layer {
     /// The Voronoi diagram: finite edges and unbounded rays.
     Voronoi,
-    /// A neighbourhood graph of `lune-graphs`, by its contract name.
-    Graph(GraphKind),
-    /// The thesis's CR: kept edges and the deleted ones with their d_i, d_j.
-    Cr,
-    /// The thesis's CRWN: filtered points, the prune-circle walk, then CR.
-    Crwn,
+    /// A method of the table (`lune_methods`), with its parameters.
+    Method(Spec),
 }
 
-/// Parses a layer name: `voronoi`, `cr`, `crwn`, or a contract graph kind
-/// (`delaunay`, `gabriel`, `rng`, `beta=B`, `beta-circle=B`, `nng`, `emst`,
-/// `urquhart`, `crust`, `nn-crust`, `conservative-crust`).
+/// Parses a layer name: `voronoi`, or a name of the method table
+/// (`lune_methods::methods`: `delaunay`, `rng`, `beta=B`, `cr`, `crwn`, ...).
 pub fn parse_layer(name: &str) -> Result<Layer, ApiError> {
-    match name {
-        "voronoi" => return Ok(Layer::Voronoi),
-        "cr" => return Ok(Layer::Cr),
-        "crwn" => return Ok(Layer::Crwn),
-        _ => {}
+    if name == "voronoi" {
+        return Ok(Layer::Voronoi);
     }
-    // Our own check first, for a message that names the layer.
-    for prefix in ["beta=", "beta-circle="] {
-        if let Some(b) = name.strip_prefix(prefix) {
-            parse_beta(name, b)?;
-        }
-    }
-    name.parse::<GraphKind>()
-        .map(Layer::Graph)
-        .map_err(|e| match e {
-            GraphError::UnknownKind(_) => ApiError::bad(format!(
-                "unknown layer {name:?}; known: voronoi, delaunay, gabriel, rng, beta=B, \
-             beta-circle=B, nng, emst, urquhart, crust, nn-crust, conservative-crust, cr, crwn"
-            )),
-            other => ApiError::bad(format!("layer {name:?}: {other}")),
-        })
-}
-
-fn parse_beta(name: &str, text: &str) -> Result<f64, ApiError> {
-    let b: f64 = text
-        .parse()
-        .map_err(|_| ApiError::bad(format!("layer {name:?}: beta {text:?} is not a number")))?;
-    if !b.is_finite() {
+    let base = name.split_once('=').map_or(name, |(b, _)| b);
+    if lune_methods::method(base).is_none() {
         return Err(ApiError::bad(format!(
-            "layer {name:?}: beta must be finite"
+            "unknown layer {name:?}; known: voronoi, {}",
+            lune_methods::names()
         )));
     }
-    if b < 1.0 {
-        return Err(ApiError::bad(format!(
-            "layer {name:?}: beta must be at least 1 (got {b})"
-        )));
-    }
-    if b > MAX_BETA {
-        return Err(ApiError::bad(format!(
-            "layer {name:?}: beta must be at most {MAX_BETA} (got {b})"
-        )));
-    }
-    Ok(b)
+    name.parse::<Spec>()
+        .map(Layer::Method)
+        .map_err(|e| ApiError::bad(format!("layer {name:?}: {e}")))
 }
 
 /// `POST /api/compute`: the point set and what to compute on it.
@@ -486,7 +448,7 @@ mod tests {
             names,
             ["rng", "beta=1.7", "beta-circle=1", "voronoi", "cr", "crwn"]
         );
-        assert_eq!(r.layers[1].1, Layer::Graph(GraphKind::BetaLune(1.7)));
+        assert_eq!(r.layers[1].1, Layer::Method("beta=1.7".parse().unwrap()));
         assert_eq!(r.hull, HullPolicy::Clip);
         assert_eq!(r.radius, Some(0.5));
         Ok(())

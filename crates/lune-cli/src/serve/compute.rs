@@ -11,7 +11,8 @@ use std::sync::{Mutex, OnceLock};
 use std::time::Instant;
 
 use lune_delaunay::{triangulate, Algorithm, Point, Triangulation, TriangulationError};
-use lune_reconstruct::CrwnParams;
+use lune_graphs::GraphStats;
+use lune_methods::Param;
 use lune_workbench::sample::Prepared;
 use lune_workbench::Shape;
 use serde::ser::{SerializeMap, Serializer};
@@ -30,7 +31,31 @@ use super::api::{
 /// page above this; above it the layer is reported in `errors`.
 pub(crate) const MAX_CRWN_POINTS: usize = 100_000;
 
-/// `GET /api/info`: limits, layer names, presets.
+/// The page's layers: `voronoi`, then every row of the method table with its
+/// name, label, family, summary, parameters and whether it makes new points.
+fn layers_info() -> Value {
+    let mut layers = vec![json!({
+        "name": "voronoi",
+        "label": "voronoi",
+        "family": "diagram",
+        "summary": "the Voronoi diagram, unbounded edges as rays",
+        "params": [],
+        "new_points": false,
+    })];
+    for m in lune_methods::methods() {
+        layers.push(json!({
+            "name": m.name,
+            "label": m.label,
+            "family": m.family.name(),
+            "summary": m.summary,
+            "params": m.params.iter().map(|p| p.name()).collect::<Vec<_>>(),
+            "new_points": m.new_points,
+        }));
+    }
+    Value::Array(layers)
+}
+
+/// `GET /api/info`: limits, layers (the method table), presets.
 pub(crate) fn info() -> Value {
     json!({
         "limits": {
@@ -39,10 +64,7 @@ pub(crate) fn info() -> Value {
             "max_layers": MAX_LAYERS,
             "max_crwn_points": MAX_CRWN_POINTS,
         },
-        "layers": [
-            "delaunay", "voronoi", "gabriel", "rng", "beta=B", "beta-circle=B", "nng", "emst",
-            "urquhart", "crust", "nn-crust", "conservative-crust", "cr", "crwn"
-        ],
+        "layers": layers_info(),
         "hull": ["finite", "infinite", "clip"],
         "presets": Shape::catalog(),
     })
@@ -122,53 +144,6 @@ fn triangulation_error(e: TriangulationError) -> ApiError {
 /// Edge statistics for the comparison table: over the distinct vertices that
 /// the edges index (`n` points, duplicates counted as their representative by
 /// the caller's `is_vertex`).
-struct Stats {
-    edges: usize,
-    length: f64,
-    components: usize,
-    max_degree: usize,
-}
-
-fn stats(
-    points: &[Point],
-    vertices: usize,
-    is_vertex: &dyn Fn(usize) -> bool,
-    edges: &[(usize, usize)],
-) -> Stats {
-    let n = points.len();
-    let mut parent: Vec<usize> = (0..n).collect();
-    fn find(parent: &mut [usize], mut x: usize) -> usize {
-        while parent[x] != x {
-            parent[x] = parent[parent[x]];
-            x = parent[x];
-        }
-        x
-    }
-    let mut degree = vec![0usize; n];
-    let mut length = 0.0;
-    let mut components = vertices;
-    for &(i, j) in edges {
-        degree[i] += 1;
-        degree[j] += 1;
-        length += (points[i].x - points[j].x).hypot(points[i].y - points[j].y);
-        let (a, b) = (find(&mut parent, i), find(&mut parent, j));
-        if a != b {
-            parent[a] = b;
-            components -= 1;
-        }
-    }
-    debug_assert!(
-        edges.iter().all(|&(i, j)| is_vertex(i) && is_vertex(j)),
-        "edges join vertices"
-    );
-    Stats {
-        edges: edges.len(),
-        length,
-        components,
-        max_degree: degree.into_iter().max().unwrap_or(0),
-    }
-}
-
 fn edges_json(edges: &[(usize, usize)]) -> Value {
     Value::Array(edges.iter().map(|&(i, j)| json!([i, j])).collect())
 }
@@ -231,29 +206,17 @@ fn compute_layers(
         table: Vec::new(),
         errors: Map::new(),
     };
-    let vertices = tri.num_vertices();
-    let is_vertex = |i: usize| tri.representative(i).index() == i;
     for (name, layer) in layers {
         let started = Instant::now();
         let out = layer_out(points, tri, *layer, req);
         let time_s = started.elapsed().as_secs_f64();
         match out {
-            Ok((layer, own)) => {
-                let edges = match (&layer, &own) {
-                    (LayerJson::Edges(e), _) => Some(e.as_slice()),
-                    (_, Some((_, e))) => Some(e.as_slice()),
-                    _ => None,
-                };
-                if let Some(edges) = edges {
-                    let s = match &own {
-                        // CRWN: edges index its own output points.
-                        Some((Some(own_pts), _)) => stats(own_pts, own_pts.len(), &|_| true, edges),
-                        _ => stats(points, vertices, &is_vertex, edges),
-                    };
+            Ok((layer, stats)) => {
+                if let Some((s, length)) = stats {
                     answer.table.push(json!({
                         "layer": name,
                         "edges": s.edges,
-                        "length": s.length,
+                        "length": length,
                         "components": s.components,
                         "max_degree": s.max_degree,
                         "time_s": time_s,
@@ -269,89 +232,82 @@ fn compute_layers(
     answer
 }
 
-/// A layer's JSON and, when it is not an edge list itself, the edges for the
-/// table (with the points they index when those are new points, as CRWN's);
-/// or why it failed.
-type LayerResult = Result<(LayerJson, Option<OwnEdges>), String>;
+/// A layer's JSON and its statistics and total length for the table (`None`
+/// for Voronoi), or
+/// why it failed.
+type LayerResult = Result<(LayerJson, Option<(GraphStats, f64)>), String>;
 
-/// Edges of a layer for the table, and its own points if it made new ones.
-type OwnEdges = (Option<Vec<Point>>, Vec<(usize, usize)>);
-
-/// One layer: its JSON and, for the table, its edge list (`None` for
-/// Voronoi).
+/// One layer: its JSON and, for the table, its graph's statistics.
 fn layer_out(
     points: &[Point],
     tri: &Triangulation,
     layer: Layer,
     req: &ComputeRequest,
 ) -> LayerResult {
-    match layer {
-        Layer::Graph(kind) => {
-            let g = lune_graphs::build(kind, tri).map_err(|e| e.to_string())?;
-            let edges: Vec<(usize, usize)> = g
-                .edges()
-                .iter()
-                .map(|&(i, j)| (i as usize, j as usize))
-                .collect();
-            Ok((LayerJson::Edges(edges), None))
-        }
-        Layer::Voronoi => Ok((LayerJson::Voronoi(voronoi_json(tri)), None)),
-        Layer::Cr => {
-            let out = lune_reconstruct::cr(tri, req.hull);
-            let value = json!({
-                "edges": edges_json(&out.edges),
-                "deleted": deleted_json(&out.deleted),
-                "hull": req.hull.name(),
-            });
-            Ok((LayerJson::Value(value), Some((None, out.edges))))
-        }
-        Layer::Crwn => {
-            if points.len() > MAX_CRWN_POINTS {
-                return Err(format!(
-                    "skipped: {} points; CRWN runs on at most {MAX_CRWN_POINTS} here \
-                     (its filter grows about quadratically on clean dense samples)",
-                    points.len()
-                ));
-            }
-            let params = CrwnParams {
-                hull: req.hull,
-                radius: req.radius,
-                ..CrwnParams::default()
-            };
-            let out = lune_reconstruct::crwn_on(tri, &params).map_err(|e| e.to_string())?;
-            let f = &out.filtered;
-            let circles: Vec<Value> = f
-                .circles
-                .iter()
-                .map(|c| {
-                    json!({
-                        "seed": c.seed,
-                        "center": [c.centre.x, c.centre.y],
-                        "radius": c.radius,
-                        "inside": c.inside,
-                        "pair": c.pair.map(|(i, j)| [i, j]),
-                        "rejected": c.rejected,
-                        "pick": c.filtered.map(|p| [p.x, p.y]),
-                        "choice": format!("{:?}", c.choice),
-                        "jump": c.jump,
-                    })
-                })
-                .collect();
-            let value = json!({
-                "points": points_json(&f.points),
-                "edges": edges_json(&out.cr.edges),
-                "deleted": deleted_json(&out.cr.deleted),
-                "rho": f.rho,
-                "radius": f.radius,
-                "circles": circles,
-                "hull": req.hull.name(),
-            });
-            Ok((
-                LayerJson::Value(value),
-                Some((Some(f.points.clone()), out.cr.edges)),
-            ))
-        }
+    let spec = match layer {
+        Layer::Voronoi => return Ok((LayerJson::Voronoi(voronoi_json(tri)), None)),
+        Layer::Method(spec) => spec,
+    };
+    let m = spec.method();
+    if m.name == "crwn" && points.len() > MAX_CRWN_POINTS {
+        return Err(format!(
+            "skipped: {} points; CRWN runs on at most {MAX_CRWN_POINTS} here \
+             (its filter grows about quadratically on clean dense samples)",
+            points.len()
+        ));
     }
+    let mut spec = spec;
+    if m.takes(Param::Hull) {
+        spec = spec.with_hull(req.hull).map_err(|e| e.to_string())?;
+    }
+    if let (true, Some(r)) = (m.takes(Param::Radius), req.radius) {
+        spec = spec.with_radius(r).map_err(|e| e.to_string())?;
+    }
+    let out = spec.run(tri).map_err(|e| e.to_string())?;
+    let edges: Vec<(usize, usize)> = out
+        .graph
+        .edges()
+        .iter()
+        .map(|&(i, j)| (i as usize, j as usize))
+        .collect();
+    let length = out
+        .graph
+        .total_length(out.points.as_deref().unwrap_or(points));
+    let stats = (out.graph.stats(), length);
+    if !m.takes(Param::Hull) && out.points.is_none() {
+        return Ok((LayerJson::Edges(edges), Some(stats)));
+    }
+    let mut value = json!({ "edges": edges_json(&edges) });
+    if m.takes(Param::Hull) {
+        value["deleted"] = deleted_json(&out.deleted);
+        value["hull"] = json!(req.hull.name());
+    }
+    if let Some(p) = &out.points {
+        value["points"] = points_json(p);
+    }
+    if let Some(f) = &out.filtered {
+        let circles: Vec<Value> = f
+            .circles
+            .iter()
+            .map(|c| {
+                json!({
+                    "seed": c.seed,
+                    "center": [c.centre.x, c.centre.y],
+                    "radius": c.radius,
+                    "inside": c.inside,
+                    "pair": c.pair.map(|(i, j)| [i, j]),
+                    "rejected": c.rejected,
+                    "pick": c.filtered.map(|p| [p.x, p.y]),
+                    "choice": format!("{:?}", c.choice),
+                    "jump": c.jump,
+                })
+            })
+            .collect();
+        value["rho"] = json!(f.rho);
+        value["radius"] = json!(f.radius);
+        value["circles"] = Value::Array(circles);
+    }
+    Ok((LayerJson::Value(value), Some(stats)))
 }
 
 /// CR's deleted edges as `[i, j, length, d_i, d_j]`; d = infinity (a site
