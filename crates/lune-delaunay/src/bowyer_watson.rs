@@ -78,11 +78,11 @@
 //! - N. Amenta, S. Choi, G. Rote, "Incremental constructions con BRIO",
 //!   SoCG 2003. doi:10.1145/777792.777824
 
-use crate::divide_conquer::sort_and_dedup;
+use crate::error::TriangulationError;
 use crate::hilbert::insertion_order;
+use crate::prepare::{sort_and_dedup, validate_point, MAX_POINTS};
 use crate::quadedge::{EdgeRef, QuadEdge, NIL};
-use crate::triangulation::{Triangulation, VertexId, MAX_POINTS, OUTER};
-use crate::TriangulationError;
+use crate::triangulation::{Triangulation, VertexId, OUTER};
 use lune_predicates::{in_circle_perturbed, orient2d, CircleSide, Orientation, Point};
 
 /// Use BRIO rounds for the bulk order (else one Hilbert-sorted round).
@@ -564,8 +564,22 @@ fn path_triangulation(points: &[Point]) -> Triangulation {
     Triangulation::from_mesh(points.to_vec(), rep, nd, mesh, first)
 }
 
+impl Triangulation {
+    /// Insert one point (Bowyer–Watson), returning its vertex: the new
+    /// input index, or the existing vertex if the point is a duplicate (it is
+    /// still appended to [`Self::points`]).
+    ///
+    /// # Errors
+    /// [`TriangulationError::NonFinite`] or [`TriangulationError::OutOfDomain`]
+    /// for a bad point (nothing is changed).
+    pub fn insert(&mut self, p: Point) -> Result<VertexId, TriangulationError> {
+        validate_point(self.points.len(), p)?;
+        insert(self, p)
+    }
+}
+
 /// Insert one validated point into `tri`; see [`Triangulation::insert`].
-pub(crate) fn insert(tri: &mut Triangulation, p: Point) -> Result<VertexId, TriangulationError> {
+fn insert(tri: &mut Triangulation, p: Point) -> Result<VertexId, TriangulationError> {
     let idx = tri.points.len();
     if idx >= MAX_POINTS {
         return Err(TriangulationError::TooManyPoints {

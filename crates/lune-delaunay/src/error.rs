@@ -1,8 +1,4 @@
-//! The crate's one error type, and the validation done once at entry.
-
-use crate::triangulation::MAX_POINTS;
-use lune_predicates::domain::{in_domain, MAX_DEGREE};
-use lune_predicates::Point;
+//! The crate's one error type (the checks that raise it are in `prepare`).
 
 /// Why a point set cannot be triangulated.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -14,7 +10,7 @@ pub enum TriangulationError {
         index: usize,
     },
     /// The point at input index `index` lies outside the exact domain of
-    /// `lune_predicates::domain` for [`MAX_DEGREE`] (degree 6, so that every
+    /// `lune_predicates::domain` for [`MAX_DEGREE`](lune_predicates::domain::MAX_DEGREE) (degree 6, so that every
     /// lune predicate, not only the triangulation's degree-4 in-circle, is
     /// exact on the triangulation's points): a coordinate of magnitude
     /// `2^163` or more, or one with a set bit below `2^-179`. No rescaling is
@@ -27,7 +23,7 @@ pub enum TriangulationError {
     TooManyPoints {
         /// Number of points given.
         count: usize,
-        /// The largest number accepted, [`MAX_POINTS`].
+        /// The largest number accepted, [`MAX_POINTS`](crate::MAX_POINTS).
         max: usize,
     },
     /// The requested operation is not available in this build.
@@ -53,81 +49,3 @@ impl core::fmt::Display for TriangulationError {
 }
 
 impl std::error::Error for TriangulationError {}
-
-/// Check one point: finite, then in the domain.
-pub(crate) fn validate_point(index: usize, p: Point) -> Result<(), TriangulationError> {
-    if !p.is_finite() {
-        return Err(TriangulationError::NonFinite { index });
-    }
-    if !in_domain(&[p], MAX_DEGREE) {
-        return Err(TriangulationError::OutOfDomain { index });
-    }
-    Ok(())
-}
-
-/// Check every point once, at entry. Non-finite points are reported before
-/// out-of-domain ones only per point (the first bad point wins).
-pub(crate) fn validate(points: &[Point]) -> Result<(), TriangulationError> {
-    if points.len() > MAX_POINTS {
-        return Err(TriangulationError::TooManyPoints {
-            count: points.len(),
-            max: MAX_POINTS,
-        });
-    }
-    for (i, &p) in points.iter().enumerate() {
-        validate_point(i, p)?;
-    }
-    Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn nan_and_infinity_are_non_finite() {
-        let pts = [
-            Point::new(0., 0.),
-            Point::new(f64::NAN, 1.),
-            Point::new(f64::INFINITY, 0.),
-        ];
-        assert_eq!(
-            validate(&pts),
-            Err(TriangulationError::NonFinite { index: 1 })
-        );
-        let pts = [Point::new(0., f64::NEG_INFINITY)];
-        assert_eq!(
-            validate(&pts),
-            Err(TriangulationError::NonFinite { index: 0 })
-        );
-    }
-
-    #[test]
-    fn huge_and_tiny_are_out_of_domain() {
-        assert_eq!(
-            validate(&[Point::new(1., 1.), Point::new(1e300, 0.)]),
-            Err(TriangulationError::OutOfDomain { index: 1 })
-        );
-        assert_eq!(
-            validate(&[Point::new(1e-300, 0.)]),
-            Err(TriangulationError::OutOfDomain { index: 0 })
-        );
-        assert_eq!(
-            validate(&[Point::new(-0.0, 1e40), Point::new(1e-30, 0.)]),
-            Ok(())
-        );
-        // |x| < 2^163 and no bit below 2^-179 (degree-6 domain).
-        assert_eq!(
-            validate(&[Point::new(2f64.powi(162), 2f64.powi(-179))]),
-            Ok(())
-        );
-        assert_eq!(
-            validate(&[Point::new(2f64.powi(163), 0.)]),
-            Err(TriangulationError::OutOfDomain { index: 0 })
-        );
-        assert_eq!(
-            validate(&[Point::new(1.0, 2f64.powi(-180))]),
-            Err(TriangulationError::OutOfDomain { index: 0 })
-        );
-    }
-}

@@ -1,15 +1,17 @@
 //! Delaunay triangulation on a quad-edge structure, and its Voronoi dual.
 //!
 //! ```text
-//!   triangulate(points, Algorithm)        validate once (finite, in domain),
-//!        │                                merge exact duplicates, sort
+//!   triangulate(points, Algorithm)
+//!        │
+//!     prepare          validate once (count, finite, in domain);
+//!        │             sort, merge exact duplicates
 //!        ├── divide_conquer   Guibas–Stolfi divide and conquer
-//!        └── bowyer_watson    incremental insertion
+//!        └── bowyer_watson    incremental insertion (hilbert: its order)
 //!                  │
 //!             quadedge         topology only: next[], org[]
 //!                  │
-//!             Triangulation    queries (edges, triangles, hull, neighbours),
-//!                              check(), voronoi() read through rot
+//!             Triangulation    queries (edges, triangles, hull, neighbours);
+//!                              check (check.rs), voronoi() read through rot
 //! ```
 //!
 //! Every combinatorial decision is an exact predicate of `lune-predicates`
@@ -48,6 +50,7 @@ mod check;
 mod divide_conquer;
 mod error;
 mod hilbert;
+mod prepare;
 mod quadedge;
 mod triangulation;
 mod voronoi;
@@ -55,8 +58,9 @@ mod voronoi;
 pub use check::{Broken, Invariant};
 pub use error::TriangulationError;
 pub use lune_predicates::Point;
+pub use prepare::MAX_POINTS;
 pub use quadedge::EdgeRef;
-pub use triangulation::{FaceId, Triangulation, VertexId, MAX_POINTS};
+pub use triangulation::{FaceId, Triangulation, VertexId};
 pub use voronoi::{circumcentre, BBox, Cell, Voronoi, VoronoiVertex};
 
 /// Which algorithm builds the triangulation. Both give the identical result.
@@ -96,7 +100,7 @@ pub enum Algorithm {
 /// # References
 /// L. Guibas and J. Stolfi, ACM TOG 4(2):74–123, 1985.
 pub fn triangulate(points: &[Point], algo: Algorithm) -> Result<Triangulation, TriangulationError> {
-    error::validate(points)?;
+    prepare::validate(points)?;
     match algo {
         Algorithm::DivideAndConquer => Ok(divide_conquer::triangulate(points)),
         Algorithm::BowyerWatson => bowyer_watson::triangulate(points),
@@ -108,6 +112,6 @@ pub fn triangulate(points: &[Point], algo: Algorithm) -> Result<Triangulation, T
 /// cuts buy. Not part of the stable API.
 #[doc(hidden)]
 pub fn triangulate_vertical_cuts(points: &[Point]) -> Result<Triangulation, TriangulationError> {
-    error::validate(points)?;
+    prepare::validate(points)?;
     Ok(divide_conquer::triangulate_with(points, false))
 }

@@ -2,14 +2,8 @@
 //! the queries later crates use.
 
 use crate::quadedge::{EdgeRef, QuadEdge, NIL};
-use crate::voronoi::Voronoi;
-use crate::TriangulationError;
 use lune_predicates::{lexicographic, Point};
 use std::cmp::Ordering;
-
-/// The largest number of input points: every label must fit in a `u32`
-/// and the `≈ 12 n` quad-edge slots must be addressable.
-pub const MAX_POINTS: usize = (u32::MAX / 16) as usize;
 
 /// Face label of the outer (unbounded) face, in `org` of dual slots.
 pub(crate) const OUTER: u32 = u32::MAX - 1;
@@ -45,7 +39,7 @@ impl From<VertexId> for usize {
 
 /// A bounded face (triangle). Its index is the triangle's position in
 /// [`Triangulation::triangles`] and the Voronoi vertex's position in
-/// [`Voronoi::vertices`].
+/// [`Voronoi::vertices`](crate::Voronoi::vertices).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct FaceId(pub(crate) u32);
 
@@ -473,23 +467,6 @@ impl Triangulation {
     /// Every primal edge once (the `r = 0` slot of each live quad).
     pub fn edge_refs(&self) -> impl Iterator<Item = EdgeRef> + '_ {
         self.mesh.live_quads()
-    }
-
-    /// The Voronoi diagram, read from this triangulation through `rot`.
-    pub fn voronoi(&self) -> Voronoi<'_> {
-        Voronoi::new(self)
-    }
-
-    /// Insert one point (Bowyer–Watson), returning its vertex: the new
-    /// input index, or the existing vertex if the point is a duplicate (it is
-    /// still appended to [`Self::points`]).
-    ///
-    /// # Errors
-    /// [`TriangulationError::NonFinite`] or [`TriangulationError::OutOfDomain`]
-    /// for a bad point (nothing is changed).
-    pub fn insert(&mut self, p: Point) -> Result<VertexId, TriangulationError> {
-        crate::error::validate_point(self.points.len(), p)?;
-        crate::bowyer_watson::insert(self, p)
     }
 
     /// Heap bytes held (capacities), for memory reports.

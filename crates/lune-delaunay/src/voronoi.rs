@@ -148,8 +148,15 @@ pub fn circumcentre(a: Point, b: Point, c: Point) -> Point {
     Point::new(a.x + (cy * b2 - by * c2) / d, a.y + (bx * c2 - cx * b2) / d)
 }
 
+impl Triangulation {
+    /// The Voronoi diagram, read from this triangulation through `rot`.
+    pub fn voronoi(&self) -> Voronoi<'_> {
+        Voronoi::new(self)
+    }
+}
+
 impl<'a> Voronoi<'a> {
-    pub(crate) fn new(tri: &'a Triangulation) -> Self {
+    fn new(tri: &'a Triangulation) -> Self {
         let centres = tri
             .triangles()
             .iter()
