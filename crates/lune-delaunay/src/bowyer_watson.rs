@@ -80,7 +80,7 @@
 
 use crate::error::TriangulationError;
 use crate::hilbert::insertion_order;
-use crate::prepare::{sort_and_dedup, validate_point, MAX_POINTS};
+use crate::prepare::{prepare_point, sort_and_dedup, InputScale, MAX_POINTS};
 use crate::quadedge::{EdgeRef, QuadEdge, NIL};
 use crate::triangulation::{Triangulation, VertexId, OUTER};
 use lune_predicates::{in_circle_perturbed, orient2d, CircleSide, Orientation, Point};
@@ -535,6 +535,7 @@ pub(crate) fn triangulate(points: &[Point]) -> Result<Triangulation, Triangulati
     }
     Ok(Triangulation {
         points: points.to_vec(),
+        scale: InputScale::IDENTITY,
         rep,
         num_vertices,
         mesh,
@@ -569,16 +570,20 @@ impl Triangulation {
     /// input index, or the existing vertex if the point is a duplicate (it is
     /// still appended to [`Self::points`]).
     ///
+    /// `p` is in the input's units; it is stored times [`Self::scale`], which
+    /// does not change.
+    ///
     /// # Errors
-    /// [`TriangulationError::NonFinite`] or [`TriangulationError::OutOfDomain`]
-    /// for a bad point (nothing is changed).
+    /// [`TriangulationError::NonFinite`] for a NaN or infinite coordinate,
+    /// [`TriangulationError::OutOfDomain`] if the point, scaled, leaves the
+    /// exact domain (nothing is changed).
     pub fn insert(&mut self, p: Point) -> Result<VertexId, TriangulationError> {
-        validate_point(self.points.len(), p)?;
-        insert(self, p)
+        let q = prepare_point(self.points.len(), p, self.scale)?;
+        insert(self, q)
     }
 }
 
-/// Insert one validated point into `tri`; see [`Triangulation::insert`].
+/// Insert one validated point, in internal units, into `tri`; see [`Triangulation::insert`].
 fn insert(tri: &mut Triangulation, p: Point) -> Result<VertexId, TriangulationError> {
     let idx = tri.points.len();
     if idx >= MAX_POINTS {
@@ -595,7 +600,11 @@ fn insert(tri: &mut Triangulation, p: Point) -> Result<VertexId, TriangulationEr
         let mut pts = std::mem::take(&mut tri.points);
         pts.push(p);
         match triangulate(&pts) {
-            Ok(t) => *tri = t,
+            Ok(t) => {
+                let scale = tri.scale;
+                *tri = t;
+                tri.scale = scale;
+            }
             Err(e) => {
                 pts.pop();
                 tri.points = pts;

@@ -20,6 +20,15 @@
 //! point *set* only, so the triangulation is unique: both algorithms return
 //! the same one for every input (see `docs/delaunay.md`).
 //!
+//! # Coordinates
+//! [`triangulate`] accepts every finite point set whose coordinates span at
+//! most 342 binary orders of magnitude: when the set lies outside the
+//! domain of the exact degree-6 predicates it is multiplied by a power of
+//! two (exact, and no predicate's sign changes) and the triangulation keeps
+//! the scaled points; [`Triangulation::scale`] maps them back. For input
+//! inside the domain (all but extreme data) the scale is the identity and
+//! [`Triangulation::points`] is the input.
+//!
 //! # Vertices
 //! A [`VertexId`] is the **input index** of the first occurrence of a point;
 //! later exact duplicates (IEEE equality, so `-0 == 0`) map to it through
@@ -58,7 +67,7 @@ mod voronoi;
 pub use check::{Broken, Invariant};
 pub use error::TriangulationError;
 pub use lune_predicates::Point;
-pub use prepare::MAX_POINTS;
+pub use prepare::{InputScale, MAX_POINTS};
 pub use quadedge::EdgeRef;
 pub use triangulation::{FaceId, Triangulation, VertexId};
 pub use voronoi::{circumcentre, BBox, Cell, Voronoi, VoronoiVertex};
@@ -75,18 +84,25 @@ pub enum Algorithm {
 
 /// The Delaunay triangulation of `points`.
 ///
-/// Validates the input once (every coordinate finite and inside the exact
-/// domain of the predicates), merges exact duplicates (the first occurrence
-/// stands for all), and builds the unique triangulation defined by the
-/// perturbed in-circle test.
+/// Validates the input once (every coordinate finite), rescales it by an
+/// exact power of two into the domain of the exact predicates if it lies
+/// outside ([`InputScale`]; the identity otherwise), merges exact duplicates
+/// (the first occurrence stands for all), and builds the unique triangulation
+/// defined by the perturbed in-circle test. Rescaling changes no predicate's
+/// sign, so the triangulation is that of the input points themselves.
 ///
 /// # Arguments
-/// `points` in any order, duplicates allowed; `algo` picks the algorithm.
+/// `points` in any order, duplicates allowed, any finite coordinates; `algo`
+/// picks the algorithm.
 ///
 /// # Returns
-/// The [`Triangulation`], whose vertex ids are input indices; or
-/// [`TriangulationError::NonFinite`] / [`TriangulationError::OutOfDomain`]
-/// naming the first bad point, or [`TriangulationError::TooManyPoints`].
+/// The [`Triangulation`], whose vertex ids are input indices and whose
+/// [`Triangulation::points`] are the input times [`Triangulation::scale`]
+/// (the input itself when it lies in the domain); or
+/// [`TriangulationError::NonFinite`] naming the first bad point,
+/// [`TriangulationError::DynamicRange`] when no power of two fits (the
+/// coordinates span more than 342 binary orders of magnitude), or
+/// [`TriangulationError::TooManyPoints`].
 ///
 /// # Complexity
 /// Divide and conquer: O(n log n) time worst case, O(n) memory.
@@ -100,11 +116,13 @@ pub enum Algorithm {
 /// # References
 /// L. Guibas and J. Stolfi, ACM TOG 4(2):74–123, 1985.
 pub fn triangulate(points: &[Point], algo: Algorithm) -> Result<Triangulation, TriangulationError> {
-    prepare::validate(points)?;
-    match algo {
-        Algorithm::DivideAndConquer => Ok(divide_conquer::triangulate(points)),
-        Algorithm::BowyerWatson => bowyer_watson::triangulate(points),
-    }
+    let input = prepare::prepare(points)?;
+    let mut t = match algo {
+        Algorithm::DivideAndConquer => divide_conquer::triangulate(&input.points),
+        Algorithm::BowyerWatson => bowyer_watson::triangulate(&input.points)?,
+    };
+    t.scale = input.scale;
+    Ok(t)
 }
 
 /// Divide and conquer with Guibas–Stolfi's vertical cuts only (no
@@ -112,6 +130,8 @@ pub fn triangulate(points: &[Point], algo: Algorithm) -> Result<Triangulation, T
 /// cuts buy. Not part of the stable API.
 #[doc(hidden)]
 pub fn triangulate_vertical_cuts(points: &[Point]) -> Result<Triangulation, TriangulationError> {
-    prepare::validate(points)?;
-    Ok(divide_conquer::triangulate_with(points, false))
+    let input = prepare::prepare(points)?;
+    let mut t = divide_conquer::triangulate_with(&input.points, false);
+    t.scale = input.scale;
+    Ok(t)
 }

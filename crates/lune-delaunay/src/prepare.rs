@@ -1,10 +1,13 @@
 //! The preparation path shared by both algorithms: the input is checked
-//! once (size, finite coordinates, the exact domain), then sorted
-//! lexicographically with exact duplicates merged.
+//! once (size, finite coordinates), rescaled exactly into the domain of the
+//! predicates when it lies outside, then sorted lexicographically with exact
+//! duplicates merged.
 //!
 //! ```text
-//!   validate          count <= MAX_POINTS; every coordinate finite and
-//!                     inside the degree-MAX_DEGREE domain
+//!   prepare           count <= MAX_POINTS; every coordinate finite;
+//!                     InputScale::for_points: the power of two 2^k that
+//!                     brings the set inside the degree-MAX_DEGREE domain
+//!                     (k = 0 when it is inside already); the scaled copy
 //!   sort_and_dedup    integer keys, radix or comparison sort, duplicate
 //!                     runs merged into their first occurrence (rep)
 //! ```
@@ -12,39 +15,221 @@
 //! Divide and conquer sorts every point here; Bowyer–Watson sorts here only
 //! the sets without a triangle (the path it returns must be the one divide
 //! and conquer builds).
+//!
+//! # Why a power of two
+//! Every predicate is the sign of a homogeneous polynomial in the
+//! coordinates, so multiplying every coordinate by `2^k > 0` leaves every
+//! sign, hence the triangulation, unchanged; and a product by a power of two
+//! is exact as long as the result is a normal `f64`, which the domain
+//! guarantees. The scaled points are the input points, exactly, in other
+//! units ([`InputScale::to_input`] gives them back bit for bit).
 
 use crate::error::TriangulationError;
-use lune_predicates::domain::{in_domain, MAX_DEGREE};
+use lune_predicates::domain::{
+    exponents, highest_exponent, in_domain, lowest_exponent, MAX_DEGREE,
+};
 use lune_predicates::Point;
+use std::borrow::Cow;
 
 /// The largest number of input points: every label must fit in a `u32`
 /// and the `≈ 12 n` quad-edge slots must be addressable.
 pub const MAX_POINTS: usize = (u32::MAX / 16) as usize;
 
-/// Check one point: finite, then in the domain.
-pub(crate) fn validate_point(index: usize, p: Point) -> Result<(), TriangulationError> {
-    if !p.is_finite() {
-        return Err(TriangulationError::NonFinite { index });
-    }
-    if !in_domain(&[p], MAX_DEGREE) {
-        return Err(TriangulationError::OutOfDomain { index });
-    }
-    Ok(())
+/// The exact rescaling by `2^k` between the input's coordinates and a
+/// [`Triangulation`](crate::Triangulation)'s internal ones:
+/// `internal = input · 2^k`.
+///
+/// `k = 0` (the identity) whenever the input lies inside the domain of the
+/// degree-[`MAX_DEGREE`] predicates already (every coordinate of magnitude
+/// below `2^163`, no set bit below `2^-179`; `lune_predicates::domain`),
+/// which covers all but extreme data. Otherwise `k` brings the largest
+/// magnitude just below `2^1`, or as near as the domain's two bounds allow
+/// (the middle of the domain, where constructions from the points, such as
+/// circumcentres, have room on both sides).
+///
+/// Both directions are exact for the input's coordinates and for lengths
+/// measured in the input's units (a product by a power of two whose result
+/// is normal); for a value constructed in internal units (a circumcentre)
+/// [`InputScale::to_input`] is one correctly rounded operation, or two when
+/// `2^-k` itself is not a normal `f64` (`k = 1023`: subnormal input).
+///
+/// # Example
+/// ```
+/// use lune_delaunay::{triangulate, Algorithm, Point};
+/// let big = 2f64.powi(600);
+/// let pts = [Point::new(0., 0.), Point::new(big, 0.), Point::new(0., big)];
+/// let t = triangulate(&pts, Algorithm::default())?;
+/// let s = t.scale();
+/// assert!(!s.is_identity());
+/// for (i, p) in pts.iter().enumerate() {
+///     assert_eq!(s.point_to_input(t.points()[i]), *p); // exact
+/// }
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+pub struct InputScale {
+    exponent: i32,
 }
 
-/// Check every point once, at entry. Non-finite points are reported before
-/// out-of-domain ones only per point (the first bad point wins).
-pub(crate) fn validate(points: &[Point]) -> Result<(), TriangulationError> {
+/// `2^k` for `-1022 <= k <= 1023`, exactly.
+#[inline]
+fn pow2(k: i32) -> f64 {
+    debug_assert!(
+        (-1022..=1023).contains(&k),
+        "pow2 exponent {k} outside the normal range"
+    );
+    f64::from_bits(((k + 1023) as u64) << 52)
+}
+
+/// `v · 2^k` for any `k` in `-1023..=1023` (in two steps when `2^k` itself
+/// is not a normal `f64`).
+#[inline]
+fn scale_by(v: f64, k: i32) -> f64 {
+    if k == 0 {
+        v
+    } else if (-1022..=1023).contains(&k) {
+        v * pow2(k)
+    } else {
+        v * pow2(k / 2) * pow2(k - k / 2)
+    }
+}
+
+impl InputScale {
+    /// No rescaling: internal coordinates are the input's.
+    pub const IDENTITY: InputScale = InputScale { exponent: 0 };
+
+    /// The scale [`triangulate`](crate::triangulate) chooses for `points`
+    /// (see the type's docs).
+    ///
+    /// # Errors
+    /// [`TriangulationError::NonFinite`] naming the first point with a NaN or
+    /// infinite coordinate; [`TriangulationError::DynamicRange`] when the
+    /// coordinates span more binary orders of magnitude than the domain
+    /// holds (342: e.g. `1e-200` and `1e200` together), so that no power of
+    /// two fits.
+    ///
+    /// # Complexity
+    /// One pass over the coordinates, O(n).
+    pub fn for_points(points: &[Point]) -> Result<InputScale, TriangulationError> {
+        // Over non-zero coordinates: the smallest lowest-bit exponent and
+        // the largest magnitude exponent (`lune_predicates::domain::exponents`).
+        let (mut g_min, mut h_max) = (i32::MAX, i32::MIN);
+        for (index, p) in points.iter().enumerate() {
+            if !p.is_finite() {
+                return Err(TriangulationError::NonFinite { index });
+            }
+            for c in [p.x, p.y] {
+                if c != 0.0 {
+                    let (g, h) = exponents(c);
+                    g_min = g_min.min(g);
+                    h_max = h_max.max(h);
+                }
+            }
+        }
+        if h_max == i32::MIN {
+            return Ok(InputScale::IDENTITY); // no points, or all zero
+        }
+        let (lowest, highest) = (lowest_exponent(MAX_DEGREE), highest_exponent(MAX_DEGREE));
+        // The points times 2^k are inside iff k_lo <= k <= k_hi.
+        let (k_lo, k_hi) = (lowest - g_min, highest - h_max);
+        if k_lo > k_hi {
+            return Err(TriangulationError::DynamicRange {
+                lowest_bit: g_min,
+                magnitude: h_max,
+                allowed_span: highest - lowest,
+            });
+        }
+        let exponent = if (k_lo..=k_hi).contains(&0) {
+            0
+        } else {
+            (1 - h_max).clamp(k_lo.max(-1022), k_hi.min(1023))
+        };
+        debug_assert!(
+            (k_lo..=k_hi).contains(&exponent),
+            "rescaling exponent {exponent} moves the points inside the domain"
+        );
+        Ok(InputScale { exponent })
+    }
+
+    /// The exponent `k` of the factor `2^k` (input to internal).
+    #[inline]
+    pub fn exponent(self) -> i32 {
+        self.exponent
+    }
+
+    /// Whether internal coordinates are the input's (`k = 0`).
+    #[inline]
+    pub fn is_identity(self) -> bool {
+        self.exponent == 0
+    }
+
+    /// A coordinate or length in the input's units, in internal units: `v · 2^k`.
+    #[inline]
+    pub fn to_internal(self, v: f64) -> f64 {
+        scale_by(v, self.exponent)
+    }
+
+    /// A coordinate or length in internal units, in the input's units: `v · 2^-k`.
+    #[inline]
+    pub fn to_input(self, v: f64) -> f64 {
+        scale_by(v, -self.exponent)
+    }
+
+    /// [`Self::to_internal`] of both coordinates.
+    #[inline]
+    pub fn point_to_internal(self, p: Point) -> Point {
+        Point::new(self.to_internal(p.x), self.to_internal(p.y))
+    }
+
+    /// [`Self::to_input`] of both coordinates.
+    #[inline]
+    pub fn point_to_input(self, p: Point) -> Point {
+        Point::new(self.to_input(p.x), self.to_input(p.y))
+    }
+}
+
+/// The checked input, in internal coordinates, and its scale.
+pub(crate) struct Prepared<'a> {
+    /// The input points times `2^k` (borrowed when `k = 0`).
+    pub(crate) points: Cow<'a, [Point]>,
+    pub(crate) scale: InputScale,
+}
+
+/// Check every point once, at entry, and rescale if needed: the count, then
+/// finite coordinates (the first bad point is named), then the scale.
+pub(crate) fn prepare(points: &[Point]) -> Result<Prepared<'_>, TriangulationError> {
     if points.len() > MAX_POINTS {
         return Err(TriangulationError::TooManyPoints {
             count: points.len(),
             max: MAX_POINTS,
         });
     }
-    for (i, &p) in points.iter().enumerate() {
-        validate_point(i, p)?;
+    let scale = InputScale::for_points(points)?;
+    let points = if scale.is_identity() {
+        Cow::Borrowed(points)
+    } else {
+        Cow::Owned(points.iter().map(|&p| scale.point_to_internal(p)).collect())
+    };
+    Ok(Prepared { points, scale })
+}
+
+/// Check one point given in the input's units for a triangulation of scale
+/// `scale`, and return it in internal units: finite, then inside the domain
+/// once scaled (with the scaling exact).
+pub(crate) fn prepare_point(
+    index: usize,
+    p: Point,
+    scale: InputScale,
+) -> Result<Point, TriangulationError> {
+    if !p.is_finite() {
+        return Err(TriangulationError::NonFinite { index });
     }
-    Ok(())
+    let q = scale.point_to_internal(p);
+    let exact = scale.point_to_input(q) == p;
+    if !exact || !in_domain(&[q], MAX_DEGREE) {
+        return Err(TriangulationError::OutOfDomain { index });
+    }
+    Ok(q)
 }
 
 /// A point as two order-preserving integer keys, with its input index.
@@ -203,6 +388,26 @@ pub(crate) fn sort_and_dedup(points: &[Point]) -> (Vec<Point>, Vec<u32>, Vec<u32
 mod tests {
     use super::*;
 
+    fn scale_of(pts: &[Point]) -> Result<i32, TriangulationError> {
+        InputScale::for_points(pts).map(InputScale::exponent)
+    }
+
+    /// The scale moves the points inside the domain and back, bit for bit.
+    fn check_rescaling(pts: &[Point]) -> Result<i32, TriangulationError> {
+        let s = InputScale::for_points(pts)?;
+        let scaled = prepare(pts)?.points.into_owned();
+        assert!(in_domain(&scaled, MAX_DEGREE), "{scaled:?} ({s:?})");
+        for (p, q) in pts.iter().zip(&scaled) {
+            let back = s.point_to_input(*q);
+            assert_eq!(
+                (back.x.to_bits(), back.y.to_bits()),
+                (p.x.to_bits(), p.y.to_bits())
+            );
+            assert_eq!(s.point_to_internal(*p), *q);
+        }
+        Ok(s.exponent())
+    }
+
     #[test]
     fn nan_and_infinity_are_non_finite() {
         let pts = [
@@ -210,44 +415,116 @@ mod tests {
             Point::new(f64::NAN, 1.),
             Point::new(f64::INFINITY, 0.),
         ];
-        assert_eq!(
-            validate(&pts),
+        assert!(matches!(
+            prepare(&pts),
             Err(TriangulationError::NonFinite { index: 1 })
-        );
+        ));
         let pts = [Point::new(0., f64::NEG_INFINITY)];
-        assert_eq!(
-            validate(&pts),
+        assert!(matches!(
+            prepare(&pts),
             Err(TriangulationError::NonFinite { index: 0 })
-        );
+        ));
     }
 
     #[test]
-    fn huge_and_tiny_are_out_of_domain() {
-        assert_eq!(
-            validate(&[Point::new(1., 1.), Point::new(1e300, 0.)]),
-            Err(TriangulationError::OutOfDomain { index: 1 })
-        );
-        assert_eq!(
-            validate(&[Point::new(1e-300, 0.)]),
-            Err(TriangulationError::OutOfDomain { index: 0 })
-        );
-        assert_eq!(
-            validate(&[Point::new(-0.0, 1e40), Point::new(1e-30, 0.)]),
-            Ok(())
-        );
+    fn inside_the_domain_needs_no_rescaling() -> Result<(), TriangulationError> {
+        let pts = [
+            Point::new(0.0, -0.0),
+            Point::new(1e40, -1e-30),
+            Point::new(3.5, 2.0),
+        ];
+        assert_eq!(scale_of(&pts)?, 0);
+        assert!(matches!(prepare(&pts)?.points, Cow::Borrowed(_)));
+        assert_eq!(scale_of(&[Point::new(0.0, 0.0)])?, 0);
+        assert_eq!(scale_of(&[])?, 0);
         // |x| < 2^163 and no bit below 2^-179 (degree-6 domain).
+        assert_eq!(scale_of(&[Point::new(2f64.powi(162), 2f64.powi(-179))])?, 0);
+        assert_ne!(scale_of(&[Point::new(2f64.powi(163), 0.)])?, 0);
+        assert_ne!(scale_of(&[Point::new(1.0, 2f64.powi(-180))])?, 0);
+        Ok(())
+    }
+
+    #[test]
+    fn huge_coordinates_rescaled_exactly() -> Result<(), TriangulationError> {
+        let pts = [
+            Point::new(1e300, -1e300),
+            Point::new(0.0, 3e299),
+            Point::new(f64::MAX, 1e290),
+        ];
+        assert!(check_rescaling(&pts)? < 0);
+        Ok(())
+    }
+
+    #[test]
+    fn subnormal_coordinates_rescaled_exactly() -> Result<(), TriangulationError> {
+        let tiny = f64::from_bits(1);
+        let pts = [
+            Point::new(tiny, 0.0),
+            Point::new(3.0 * tiny, 1e-310),
+            Point::new(0.0, 7.0 * tiny),
+        ];
+        assert!(check_rescaling(&pts)? > 900);
+        // All subnormal: k = 1023, whose inverse 2^-1023 is not normal.
+        let pts = [Point::new(tiny, 2.0 * tiny)];
+        assert_eq!(check_rescaling(&pts)?, 1023);
+        Ok(())
+    }
+
+    #[test]
+    fn fine_bits_rescaled() -> Result<(), TriangulationError> {
+        // 1e-45 has its lowest set bit near 2^-201, below what degree-6 predicates allow.
+        let pts = [Point::new(1e-45, 0.0), Point::new(0.0, 1.0)];
+        assert!(check_rescaling(&pts)? > 0);
+        Ok(())
+    }
+
+    #[test]
+    fn data_far_from_one_is_brought_near_one() -> Result<(), TriangulationError> {
+        let pts = [
+            Point::new(3.0 * 2f64.powi(-600), 2f64.powi(-600)),
+            Point::new(0.0, 5.0 * 2f64.powi(-600)),
+        ];
+        check_rescaling(&pts)?;
+        let largest = prepare(&pts)?
+            .points
+            .iter()
+            .map(|p| p.x.abs().max(p.y.abs()))
+            .fold(0.0, f64::max);
+        assert!((1.0..2.0).contains(&largest), "{largest}");
+        Ok(())
+    }
+
+    #[test]
+    fn too_wide_a_spread_is_an_error() {
+        let pts = [Point::new(1e-200, 0.0), Point::new(1e200, 0.0)];
+        let e = InputScale::for_points(&pts).expect_err("spread of 2^1300");
+        assert!(
+            matches!(
+                e,
+                TriangulationError::DynamicRange {
+                    allowed_span: 342,
+                    ..
+                }
+            ),
+            "{e:?}"
+        );
+        assert!(e.to_string().contains("binary orders of magnitude"), "{e}");
+    }
+
+    #[test]
+    fn a_point_that_does_not_fit_the_scale_is_out_of_domain() {
+        let s =
+            InputScale::for_points(&[Point::new(2f64.powi(600), 2f64.powi(590))]).expect("fits");
         assert_eq!(
-            validate(&[Point::new(2f64.powi(162), 2f64.powi(-179))]),
-            Ok(())
+            prepare_point(7, Point::new(1e-300, 0.0), s),
+            Err(TriangulationError::OutOfDomain { index: 7 })
         );
         assert_eq!(
-            validate(&[Point::new(2f64.powi(163), 0.)]),
-            Err(TriangulationError::OutOfDomain { index: 0 })
+            prepare_point(7, Point::new(f64::NAN, 0.0), s),
+            Err(TriangulationError::NonFinite { index: 7 })
         );
-        assert_eq!(
-            validate(&[Point::new(1.0, 2f64.powi(-180))]),
-            Err(TriangulationError::OutOfDomain { index: 0 })
-        );
+        let p = Point::new(2f64.powi(500), 3.0 * 2f64.powi(450));
+        assert_eq!(prepare_point(7, p, s).map(|q| s.point_to_input(q)), Ok(p));
     }
 
     /// The integer keys order finite floats as `<` does, with -0 == 0, and invert.

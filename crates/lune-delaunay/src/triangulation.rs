@@ -1,6 +1,7 @@
 //! The finished triangulation: input points, duplicate map, quad-edge, and
 //! the queries later crates use.
 
+use crate::prepare::InputScale;
 use crate::quadedge::{EdgeRef, QuadEdge, NIL};
 use lune_predicates::{lexicographic, Point};
 use std::cmp::Ordering;
@@ -69,8 +70,10 @@ impl FaceId {
 /// each): about 128 bytes per point.
 #[derive(Clone, Debug)]
 pub struct Triangulation {
-    /// Every input point, in input order.
+    /// Every input point in internal units (times `2^scale.exponent()`), in input order.
     pub(crate) points: Vec<Point>,
+    /// The exact rescaling from the input's units to `points`' units.
+    pub(crate) scale: InputScale,
     /// `rep[i]` = input index of the first occurrence of `points[i]`.
     pub(crate) rep: Vec<u32>,
     /// Number of distinct points.
@@ -170,6 +173,7 @@ impl Triangulation {
         }
         Triangulation {
             points,
+            scale: InputScale::IDENTITY,
             rep,
             num_vertices,
             mesh,
@@ -179,10 +183,27 @@ impl Triangulation {
         }
     }
 
-    /// Every input point, in input order, duplicates included.
+    /// Every input point, in input order, duplicates included, in the
+    /// triangulation's INTERNAL units: the input points times `2^k`, where
+    /// `2^k` is [`Self::scale`].
+    ///
+    /// They ARE the input points, bit for bit, whenever the input lies
+    /// inside the exact domain (`|x| < 2^163`, no set bit below `2^-179`:
+    /// all but extreme data), since `k = 0` then. Otherwise map them back
+    /// with [`InputScale::point_to_input`] (exact); [`Self::point`] and
+    /// every construction read from the triangulation (the Voronoi vertices,
+    /// `lune_delaunay::construct`) are in internal units too.
     #[inline]
     pub fn points(&self) -> &[Point] {
         &self.points
+    }
+
+    /// The exact power-of-two rescaling from the input's units to the
+    /// internal units of [`Self::points`] (the identity unless the input
+    /// lies outside the exact domain; see [`InputScale`]).
+    #[inline]
+    pub fn scale(&self) -> InputScale {
+        self.scale
     }
 
     /// Number of distinct points (vertices).
@@ -206,7 +227,7 @@ impl Triangulation {
             .map(|(i, _)| VertexId(i as u32))
     }
 
-    /// The point of vertex `v`.
+    /// The point of vertex `v`, in internal units (see [`Self::points`]).
     #[inline]
     pub fn point(&self, v: VertexId) -> Point {
         self.points[v.index()]

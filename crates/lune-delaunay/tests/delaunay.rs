@@ -286,11 +286,93 @@ fn non_finite_and_out_of_domain_are_typed_errors() {
         triangulate(&bad, Algorithm::DivideAndConquer).err(),
         Some(TriangulationError::NonFinite { index: 0 })
     );
+    // 2^0 and 2^997 in one set: no power of two brings both inside.
     let bad = pts(&[(0., 0.), (1., 1.), (1e300, 0.)]);
-    assert_eq!(
+    assert!(matches!(
         triangulate(&bad, Algorithm::DivideAndConquer).err(),
-        Some(TriangulationError::OutOfDomain { index: 2 })
+        Some(TriangulationError::DynamicRange {
+            lowest_bit: 0,
+            magnitude: 997,
+            allowed_span: 342
+        })
+    ));
+}
+
+/// Points times `2^600` and times `2^-900` (outside the domain, rescaled by
+/// `triangulate`) give the triangulation of the unscaled points, with both
+/// algorithms; the stored points are the scaled input, which the scale maps
+/// back bit for bit.
+#[test]
+fn rescaled_input_gives_the_same_topology() -> TestResult {
+    let base: Vec<Point> = (0..300)
+        .map(|i| {
+            Point::new(
+                ((i * 7919) % 1009) as f64 / 64.0,
+                ((i * 104_729) % 997) as f64 / 8.0,
+            )
+        })
+        .chain([Point::new(1.0, 1.0), Point::new(1.0, 1.0)]) // a duplicate
+        .collect();
+    for algo in [Algorithm::DivideAndConquer, Algorithm::BowyerWatson] {
+        let want = triangulate(&base, algo)?;
+        assert!(want.scale().is_identity());
+        assert_eq!(want.points(), &base[..]);
+        for e in [600, -900, 200, -250] {
+            let f = 2f64.powi(e);
+            let input: Vec<Point> = base.iter().map(|p| Point::new(p.x * f, p.y * f)).collect();
+            let t = triangulate(&input, algo)?;
+            t.check()?;
+            assert!(!t.scale().is_identity(), "2^{e} is outside the domain");
+            assert_eq!(edges(&t), edges(&want), "2^{e}, {algo:?}");
+            assert_eq!(triangles(&t), triangles(&want), "2^{e}, {algo:?}");
+            assert_eq!(t.hull(), want.hull());
+            assert_eq!(t.duplicate_count(), 1);
+            for (p, q) in input.iter().zip(t.points()) {
+                let back = t.scale().point_to_input(*q);
+                assert_eq!(
+                    (back.x.to_bits(), back.y.to_bits()),
+                    (p.x.to_bits(), p.y.to_bits())
+                );
+                assert_eq!(t.scale().point_to_internal(*p), *q);
+            }
+            // Largest magnitude brought just below 2^1.
+            let largest = t
+                .points()
+                .iter()
+                .map(|p| p.x.abs().max(p.y.abs()))
+                .fold(0.0, f64::max);
+            assert!((1.0..2.0).contains(&largest), "{largest}");
+        }
+    }
+    Ok(())
+}
+
+/// Insertion into a rescaled triangulation takes the point in the input's
+/// units and stores it scaled: the same topology as inserting unscaled.
+#[test]
+fn insert_into_a_rescaled_triangulation() -> TestResult {
+    let f = 2f64.powi(700);
+    let base = pts(&[(0., 0.), (4., 0.), (0., 4.), (4., 4.)]);
+    let big: Vec<Point> = base.iter().map(|p| Point::new(p.x * f, p.y * f)).collect();
+    let (mut a, mut b) = (dc(&base), dc(&big));
+    for p in [Point::new(1., 2.), Point::new(3., 0.5), Point::new(1., 2.)] {
+        let va = a.insert(p)?;
+        let vb = b.insert(Point::new(p.x * f, p.y * f))?;
+        assert_eq!(va, vb);
+    }
+    b.check()?;
+    assert_eq!(edges(&a), edges(&b));
+    assert_eq!(
+        b.scale().point_to_input(b.points()[5]),
+        Point::new(3. * f, 0.5 * f)
     );
+    // A point that does not fit the scale is refused, nothing changed.
+    assert_eq!(
+        b.insert(Point::new(1.0, 0.0)),
+        Err(TriangulationError::OutOfDomain { index: 7 })
+    );
+    assert_eq!(b.points().len(), 7);
+    Ok(())
 }
 
 #[test]

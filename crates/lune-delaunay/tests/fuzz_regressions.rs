@@ -20,7 +20,7 @@ fn check_triangulation(a: &[[f64; 2]]) {
     let t = match triangulate(&pts, Algorithm::DivideAndConquer) {
         Ok(t) => t,
         Err(
-            e @ (TriangulationError::OutOfDomain { .. } | TriangulationError::NonFinite { .. }),
+            e @ (TriangulationError::DynamicRange { .. } | TriangulationError::NonFinite { .. }),
         ) => {
             eprintln!("rejected: {e}");
             return;

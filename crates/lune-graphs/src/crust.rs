@@ -2,6 +2,7 @@
 
 use crate::{Graph, GraphError};
 use lune_delaunay::{triangulate, Algorithm, Point, Triangulation, TriangulationError};
+use lune_predicates::domain::{in_domain, MAX_DEGREE};
 
 /// The crust of the triangulation's points.
 ///
@@ -56,16 +57,17 @@ pub fn crust(t: &Triangulation) -> Result<Graph, GraphError> {
             .iter()
             .map(|v| Point::new(flush(v.x), flush(v.y))),
     );
-    let big = triangulate(&all, Algorithm::DivideAndConquer).map_err(|e| match e {
-        TriangulationError::OutOfDomain { index } | TriangulationError::NonFinite { index }
-            if index >= n =>
-        {
-            GraphError::VoronoiVertexOutOfDomain {
-                triangle: index - n,
-            }
+    // The second triangulation must not be rescaled: its points would then
+    // not all lie in the domain at the first one's scale (a Voronoi vertex
+    // far out on a sliver), and the crust reports that vertex instead.
+    let big = match triangulate(&all, Algorithm::DivideAndConquer) {
+        Ok(big) if big.scale().is_identity() => big,
+        Ok(_)
+        | Err(TriangulationError::DynamicRange { .. } | TriangulationError::NonFinite { .. }) => {
+            return Err(first_out_of_domain(&all, n))
         }
-        e => GraphError::Triangulation(e),
-    })?;
+        Err(e) => return Err(GraphError::Triangulation(e)),
+    };
     let mut is_vertex = vec![false; n];
     for v in t.vertices() {
         is_vertex[v.index()] = true;
@@ -77,4 +79,18 @@ pub fn crust(t: &Triangulation) -> Result<Graph, GraphError> {
         .filter(|&(a, b)| (a as usize) < n && (b as usize) < n)
         .collect();
     Ok(Graph::from_edges(is_vertex, edges))
+}
+
+/// The error for the first point of `all` (the `n` triangulated points, then
+/// the Voronoi vertices) that is not finite or lies outside the exact domain.
+fn first_out_of_domain(all: &[Point], n: usize) -> GraphError {
+    let bad = all
+        .iter()
+        .position(|&p| !p.is_finite() || !in_domain(&[p], MAX_DEGREE))
+        .expect("a point set that needs rescaling has a point outside the domain");
+    if bad >= n {
+        GraphError::VoronoiVertexOutOfDomain { triangle: bad - n }
+    } else {
+        GraphError::Triangulation(TriangulationError::OutOfDomain { index: bad })
+    }
 }
