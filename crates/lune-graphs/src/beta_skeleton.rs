@@ -1,8 +1,8 @@
 //! Beta-skeletons for `beta >= 1`: lune-based and circle-based, open regions.
 
-use crate::gabriel::is_gabriel;
-use crate::mesh::Mesh;
-use crate::search::DiskSearch;
+use crate::engine::rings::Rings;
+use crate::engine::search::DiskSearch;
+use crate::gabriel::gabriel_edge;
 use crate::unionfind::UnionFind;
 use crate::{Graph, GraphError};
 use core::cmp::Ordering;
@@ -65,7 +65,7 @@ use std::collections::HashMap;
 /// ```
 pub fn beta_skeleton(t: &Triangulation, beta: f64) -> Result<Graph, GraphError> {
     check_beta(beta)?;
-    let m = Mesh::new(t);
+    let m = Rings::new(t);
     if beta == 1.0 {
         return Ok(m.graph(open_gabriel_edges(&m)));
     }
@@ -108,7 +108,7 @@ pub fn beta_skeleton(t: &Triangulation, beta: f64) -> Result<Graph, GraphError> 
 /// ```
 pub fn beta_circle_skeleton(t: &Triangulation, beta: f64) -> Result<Graph, GraphError> {
     check_beta(beta)?;
-    let m = Mesh::new(t);
+    let m = Rings::new(t);
     if beta == 1.0 {
         return Ok(m.graph(open_gabriel_edges(&m)));
     }
@@ -140,7 +140,7 @@ fn least_k(x: f64, base: f64) -> u32 {
 /// Gabriel candidates, apex rejection, then the complete search over
 /// `B(a, 2^k |ab|)`. `inside(p, q, r)` is the region test.
 fn skeleton_by_search(
-    m: &Mesh,
+    m: &Rings,
     k: u32,
     inside: impl Fn(Point, Point, Point) -> bool,
 ) -> Result<Graph, GraphError> {
@@ -151,7 +151,7 @@ fn skeleton_by_search(
     let mut search = DiskSearch::new(m.n());
     let mut edges = Vec::new();
     m.for_each_edge(|a, b, s| {
-        if !is_gabriel(m, a, b, s) {
+        if !gabriel_edge(m.pt(a), m.pt(b), m.apex_points(a, s)) {
             return;
         }
         let (pa, pb) = (m.pt(a), m.pt(b));
@@ -201,7 +201,7 @@ fn skeleton_by_search(
 /// triangles across edges whose four points are cocircular (exact
 /// `in_circle == On`); each cell costs O(k²) (at most a few thousand
 /// cocircular `f64` points exist on a circle).
-pub(crate) fn open_gabriel_edges(m: &Mesh) -> Vec<(u32, u32)> {
+pub(crate) fn open_gabriel_edges(m: &Rings) -> Vec<(u32, u32)> {
     let mut edges = Vec::new();
     let mut cocircular: Vec<(u32, u32)> = Vec::new();
     let mut corners: HashMap<u32, [u32; 3]> = HashMap::new();

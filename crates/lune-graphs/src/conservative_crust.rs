@@ -1,9 +1,9 @@
 //! The conservative crust (Dey–Mehlhorn–Ramos 1999): Gabriel edges whose
 //! diametral disk holds no Voronoi vertex.
 
-use crate::gabriel::is_gabriel;
-use crate::mesh::{Mesh, NO_FACE};
-use crate::search::DiskSearch;
+use crate::engine::rings::{Rings, NO_FACE};
+use crate::engine::search::DiskSearch;
+use crate::gabriel::gabriel_edge;
 use crate::Graph;
 use lune_delaunay::{circumcentre, Point, Triangulation};
 use lune_predicates::{diametral_side, DiskSide};
@@ -100,7 +100,7 @@ fn voronoi_vertex_in_domain(c: Point) -> Option<Point> {
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn conservative_crust(t: &Triangulation) -> Graph {
-    let m = Mesh::new(t);
+    let m = Rings::new(t);
     let faces = Faces::new(&m, t.num_triangles());
     let mut search = DiskSearch::new(m.n());
     // Per face: the last edge (a stamp) whose search tested its circumcentre
@@ -109,7 +109,7 @@ pub fn conservative_crust(t: &Triangulation) -> Graph {
     let mut stamp = 0u32;
     let mut edges = Vec::new();
     m.for_each_edge(|a, b, s| {
-        if !is_gabriel(&m, a, b, s) {
+        if !gabriel_edge(m.pt(a), m.pt(b), m.apex_points(a, s)) {
             return;
         }
         let (pa, pb) = (m.pt(a), m.pt(b));
@@ -189,16 +189,16 @@ struct Faces {
 }
 
 impl Faces {
-    /// One pass over the mesh's rings in local (spatially coherent) order:
+    /// One pass over the rings in local (spatially coherent) order:
     /// each triangle is met at its three corners and computed at the corner
-    /// with the smallest local id, from the mesh's own copy of the points
+    /// with the smallest local id, from the rings' own copy of the points
     /// (reading them through the triangulation's face list would load each
     /// corner at a scattered input index). The corners come in
     /// counter-clockwise order from some corner, so the centre is
     /// `Voronoi::vertex`'s bit for bit (`circumcentre` starts from the
     /// lexicographically smallest corner and keeps the cyclic order); the
     /// error bound holds from any corner.
-    fn new(m: &Mesh, num_faces: usize) -> Self {
+    fn new(m: &Rings, num_faces: usize) -> Self {
         let mut flat = Vec::new();
         let mut centre = vec![None; num_faces];
         for a in 0..m.n() as u32 {
@@ -403,9 +403,9 @@ mod tests {
             let Ok(t) = triangulate(&pts, Algorithm::DivideAndConquer) else {
                 continue;
             };
-            let faces = super::Faces::new(&crate::mesh::Mesh::new(&t), t.num_triangles());
+            let faces = super::Faces::new(&crate::engine::rings::Rings::new(&t), t.num_triangles());
             let computed = t.voronoi();
-            // The centres read through the mesh are the Voronoi vertices,
+            // The centres read through the rings are the Voronoi vertices,
             // bit for bit (made safe the same way).
             for (f, &w) in computed.vertices().iter().enumerate() {
                 assert_eq!(faces.centre[f], voronoi_vertex_in_domain(w), "face {f}");

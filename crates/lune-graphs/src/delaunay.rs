@@ -35,8 +35,10 @@ pub fn delaunay(t: &Triangulation) -> Graph {
         .map(|e| (t.org(e).index() as u32, t.dest(e).index() as u32))
         .collect();
     let mut edges = Vec::with_capacity(quads.len());
-    crate::fused::sort_by_smaller_end(t.points().len(), quads.iter().map(|&e| (e, 0)), |e, _| {
-        edges.push(e)
-    });
-    Graph::from_sorted(crate::fused::is_vertex(t), edges)
+    crate::engine::chunked::sort_by_smaller_end(
+        t.points().len(),
+        quads.iter().map(|&e| (e, 0)),
+        |e, _| edges.push(e),
+    );
+    Graph::from_sorted(crate::engine::chunked::is_vertex(t), edges)
 }

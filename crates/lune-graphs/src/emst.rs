@@ -1,7 +1,7 @@
 //! The Euclidean minimum spanning tree: Kruskal on Delaunay edges with exact
 //! length order.
 
-use crate::fused::{self, RngTest, URQ};
+use crate::engine::chunked::{self, RngTest, URQ};
 use crate::Graph;
 use lune_delaunay::Triangulation;
 #[cfg(doc)]
@@ -54,7 +54,7 @@ use lune_predicates::compare_lengths;
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn emst(t: &Triangulation) -> Graph {
-    let sc = fused::scan(t, RngTest::Urquhart);
+    let sc = chunked::scan(t, RngTest::Urquhart);
     let (tree, _) = sc.kruskal(t.points(), URQ, t.num_vertices(), false);
-    Graph::from_edges(fused::is_vertex(t), tree)
+    Graph::from_edges(chunked::is_vertex(t), tree)
 }

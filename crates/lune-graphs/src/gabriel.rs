@@ -1,7 +1,6 @@
 //! The Gabriel graph (closed diametral disk), from the Delaunay triangulation.
 
-use crate::mesh::Mesh;
-use crate::scan::Scan;
+use crate::engine::scan::Scan;
 use crate::Graph;
 use lune_delaunay::Triangulation;
 use lune_predicates::{diametral_side, DiskSide, Point};
@@ -56,7 +55,7 @@ pub fn gabriel(t: &Triangulation) -> Graph {
     let sc = Scan::new(t);
     let mut edges = Vec::new();
     sc.for_each_edge(|a, b, apex| {
-        if gabriel_test(
+        if gabriel_edge(
             sc.pt(a),
             sc.pt(b),
             apex.into_iter().flatten().map(|c| sc.pt(c)),
@@ -67,18 +66,16 @@ pub fn gabriel(t: &Triangulation) -> Graph {
     sc.graph(edges)
 }
 
-/// The local Gabriel test of a Delaunay edge `ab` with the given apexes.
+/// The Gabriel test of a DELAUNAY edge `ab`, given the apexes of its (at most
+/// two) triangles (none on a side of the outer face; read lazily, so a
+/// rejected first apex spares the second one's load): every apex strictly
+/// outside the closed diametral disk of `ab`. By the lemma of [`gabriel`] this
+/// is the whole Gabriel test of a Delaunay edge, used by every graph that
+/// starts from the Gabriel edges (Gabriel, RNG, EMST, beta = 1 and the
+/// beta-skeletons' filter, the conservative crust). Exact ([`diametral_side`]).
 #[inline]
-pub(crate) fn gabriel_test(pa: Point, pb: Point, mut apexes: impl Iterator<Item = Point>) -> bool {
-    apexes.all(|c| diametral_side(pa, pb, c) == DiskSide::Outside)
-}
-
-/// The local Gabriel test of the Delaunay edge `a → nbr[s] = b`.
-#[inline]
-pub(crate) fn is_gabriel(m: &Mesh, a: u32, b: u32, s: usize) -> bool {
-    gabriel_test(
-        m.pt(a),
-        m.pt(b),
-        m.opposite(a, s).into_iter().flatten().map(|c| m.pt(c)),
-    )
+pub(crate) fn gabriel_edge(pa: Point, pb: Point, apexes: impl IntoIterator<Item = Point>) -> bool {
+    apexes
+        .into_iter()
+        .all(|c| diametral_side(pa, pb, c) == DiskSide::Outside)
 }

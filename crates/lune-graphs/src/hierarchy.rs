@@ -1,7 +1,7 @@
 //! The hierarchy certificate: NNG ⊆ EMST ⊆ RNG ⊆ Gabriel ⊆ Delaunay, and the
 //! other inclusions, checked on one triangulation.
 
-use crate::mesh::Mesh;
+use crate::engine::rings::Rings;
 use crate::nng::nearest;
 use crate::{Graph, GraphError};
 use lune_delaunay::Triangulation;
@@ -97,7 +97,7 @@ pub fn hierarchy(t: &Triangulation) -> Result<Certificate, GraphError> {
     let cc = crate::conservative_crust(t);
 
     // The unique nearest neighbour of each point, if it has exactly one.
-    let m = Mesh::new(t);
+    let m = Rings::new(t);
     let mut unique = vec![None; t.points().len()];
     let mut buf = Vec::new();
     for p in 0..m.n() as u32 {

@@ -2,9 +2,12 @@
 //!
 //! ```text
 //!   Triangulation (lune-delaunay)
-//!        │  Scan: one pass over the quad-edge, apexes through lnext
-//!        │  fused: chunked scan with keys and flags, radix Kruskal, one sort
-//!        │  Mesh: ccw rings + left faces (CSR) in a coherent vertex order
+//!        │  engine (see its docs):
+//!        │    scan      one pass over the quad-edge, apexes through lnext
+//!        │    chunked   the pass in chunks, keys and flags, Kruskal, one sort
+//!        │    rings     ccw rings + left faces (CSR) in a coherent vertex order
+//!        │    search    complete search of the sites in an open disk
+//!        │    length    float keys, certified comparison, exact length order
 //!        ├── delaunay        every edge
 //!        ├── gabriel         local test on the ≤ 2 apexes
 //!        ├── rng             Gabriel + Urquhart candidates, 60° certificate,
@@ -66,18 +69,15 @@ mod conservative_crust;
 mod crust;
 mod delaunay;
 mod emst;
-mod fused;
+mod engine;
 mod gabriel;
 mod graph;
 mod hierarchy;
 mod kind;
-mod mesh;
 mod nn_crust;
 mod nng;
 mod proximity;
 mod rng;
-mod scan;
-mod search;
 mod unionfind;
 mod urquhart;
 

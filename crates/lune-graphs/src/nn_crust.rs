@@ -1,6 +1,6 @@
 //! NN-crust (Dey–Kumar 1999): nearest-neighbour edges plus half-neighbour edges.
 
-use crate::mesh::Mesh;
+use crate::engine::rings::Rings;
 use crate::nng::nearest;
 use crate::Graph;
 use core::cmp::Ordering;
@@ -37,7 +37,7 @@ use lune_predicates::{angle_sign, compare_distance};
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn nn_crust(t: &Triangulation) -> Graph {
-    let m = Mesh::new(t);
+    let m = Rings::new(t);
     let mut edges = Vec::new();
     let mut nns = Vec::new();
     let mut half: Vec<u32> = Vec::new();

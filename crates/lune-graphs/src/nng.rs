@@ -1,7 +1,7 @@
 //! The nearest-neighbour graph, all ties kept.
 
-use crate::mesh::Mesh;
-use crate::scan::Scan;
+use crate::engine::rings::Rings;
+use crate::engine::scan::Scan;
 use crate::Graph;
 use core::cmp::Ordering;
 use lune_delaunay::Triangulation;
@@ -82,7 +82,7 @@ pub(crate) fn nng_among(sc: &Scan<'_>, edges: &[(u32, u32)]) -> Vec<(u32, u32)> 
 
 /// All nearest neighbours of `a` (its Delaunay neighbours at the least
 /// distance), into `out`.
-pub(crate) fn nearest(m: &Mesh, a: u32, out: &mut Vec<u32>) {
+pub(crate) fn nearest(m: &Rings, a: u32, out: &mut Vec<u32>) {
     out.clear();
     let pa = m.pt(a);
     for &b in m.neighbors(a) {

@@ -1,6 +1,6 @@
-//! The four proximity graphs of the hierarchy, in one pass over one mesh.
+//! The four proximity graphs of the hierarchy, in one chunked scan of the triangulation.
 
-use crate::fused::{self, RngTest, RNG};
+use crate::engine::chunked::{self, RngTest, RNG};
 use crate::Graph;
 use lune_delaunay::Triangulation;
 
@@ -59,12 +59,12 @@ pub struct ProximityGraphs {
 /// ```
 pub fn proximity_graphs(t: &Triangulation) -> ProximityGraphs {
     let pts = t.points();
-    let sc = fused::scan(t, RngTest::Complete);
+    let sc = chunked::scan(t, RngTest::Complete);
     let (tree, near) = sc.kruskal(pts, RNG, t.num_vertices(), true);
     let mut g = sc.graphs(t, &[None, Some(RNG)]).into_iter();
     let mut next = || g.next().expect("two graphs asked, two built");
     let (gabriel, rng) = (next(), next());
-    let is_vertex = fused::is_vertex(t);
+    let is_vertex = chunked::is_vertex(t);
     let emst = Graph::from_edges(is_vertex.clone(), tree);
     let nng = Graph::from_edges(is_vertex, near);
     ProximityGraphs {

@@ -1,7 +1,7 @@
 //! The relative neighbourhood graph (open lune), from the Delaunay
 //! triangulation, with a complete witness search.
 
-use crate::fused::{self, RngTest, RNG};
+use crate::engine::chunked::{self, RngTest, RNG};
 use crate::Graph;
 use lune_delaunay::Triangulation;
 #[cfg(doc)]
@@ -64,5 +64,5 @@ use lune_predicates::{compare_distance, lune_side};
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn rng(t: &Triangulation) -> Graph {
-    fused::scan(t, RngTest::Complete).graph(t, Some(RNG))
+    chunked::scan(t, RngTest::Complete).graph(t, Some(RNG))
 }

@@ -1,7 +1,7 @@
 //! The Urquhart graph: the Delaunay triangulation minus the longest edge of
 //! each triangle.
 
-use crate::scan::Scan;
+use crate::engine::scan::Scan;
 use crate::Graph;
 use lune_delaunay::Triangulation;
 use lune_predicates::{lune_side, DiskSide};

@@ -17,7 +17,7 @@ use lune_predicates::Point;
 /// No triangle on this side (the outer face).
 pub(crate) const NO_FACE: u32 = u32::MAX;
 
-pub(crate) struct Mesh {
+pub(crate) struct Rings {
     /// Points by LOCAL id.
     pub(crate) points: Vec<Point>,
     pub(crate) off: Vec<u32>,
@@ -29,7 +29,7 @@ pub(crate) struct Mesh {
     pub(crate) is_vertex: Vec<bool>,
 }
 
-impl Mesh {
+impl Rings {
     /// Build the view. Vertices get LOCAL ids `0..num_vertices` in the order
     /// they first appear in the quad-edge's edge array, which the divide and
     /// conquer fills in spatially coherent order: the algorithms then touch
@@ -92,7 +92,7 @@ impl Mesh {
         for v in &mut nbr {
             *v = local[*v as usize];
         }
-        Mesh {
+        Rings {
             points,
             off,
             nbr,
@@ -149,6 +149,16 @@ impl Mesh {
         let left = (self.face[s] != NO_FACE).then(|| self.nbr[nx]);
         let right = (self.face[pv] != NO_FACE).then(|| self.nbr[pv]);
         [left, right]
+    }
+
+    /// The points of the apexes [`Self::opposite`] the edge `a → nbr[s]`,
+    /// left first, each read when the iterator reaches it.
+    #[inline]
+    pub(crate) fn apex_points(&self, a: u32, s: usize) -> impl Iterator<Item = Point> + '_ {
+        self.opposite(a, s)
+            .into_iter()
+            .flatten()
+            .map(|c| self.pt(c))
     }
 
     /// Every undirected edge once, from its smaller endpoint: `(a, b, s)`.

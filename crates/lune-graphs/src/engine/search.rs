@@ -39,7 +39,7 @@
 //! Linear in the number of sites inside the disk plus their degrees; for
 //! uniform points and an edge of typical length, a handful of sites.
 
-use crate::fused::{certainly_shorter, key};
+use super::length::{certainly_shorter, key};
 use core::cmp::Ordering;
 use lune_delaunay::{EdgeRef, Point, Triangulation};
 use lune_predicates::compare_distance;
@@ -305,7 +305,10 @@ mod tests {
         // β₀ (radius β₀|ab|/2) on that side iff K ≥ √(β₀² − 1)/2, i.e.
         // (2K)² ≥ β₀² − 1, exactly in the f64 values used.
         let q = |x: f64| BigRational::from_float(x).expect("finite");
-        let (k, beta) = (q(HALF_LUNE_K), q(crate::fused::SIXTY_DEGREES_BETA));
+        let (k, beta) = (
+            q(HALF_LUNE_K),
+            q(crate::engine::chunked::SIXTY_DEGREES_BETA),
+        );
         let one = BigRational::from_integer(1.into());
         let two = BigRational::from_integer(2.into());
         assert!(&(&two * &k) * &(&two * &k) >= &(&beta * &beta) - &one);

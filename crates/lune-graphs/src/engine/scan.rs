@@ -5,8 +5,8 @@
 //! scan in quad order touches points and rings that are near each other:
 //! each point is fetched from memory about once. This is what Gabriel, NNG
 //! and Urquhart use; RNG, EMST and [`crate::proximity_graphs`] use the
-//! chunked variant in `fused.rs`; the rest use the CSR
-//! [`Mesh`](crate::mesh::Mesh).
+//! chunked variant ([`super::chunked`]); the rest use the CSR
+//! [`Rings`](super::rings::Rings).
 
 use crate::Graph;
 use lune_delaunay::{Point, Triangulation};
