@@ -67,6 +67,10 @@ const AHEAD: usize = 32;
 /// Kruskal's forest: union–find (path halving, union by rank) whose node
 /// also holds the vertex's first tree edge, so that the NNG test reads the
 /// cache line `find` has just read.
+///
+/// The same union–find as [`crate::unionfind::UnionFind`] (which Kruskal
+/// without the NNG uses), with the node widened; a `UnionFind` beside a
+/// separate first-edge array costs a second scattered load per end.
 struct Forest {
     node: Vec<Node>,
 }
