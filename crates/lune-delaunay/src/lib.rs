@@ -11,7 +11,11 @@
 //!             quadedge         topology only: next[], org[]
 //!                  │
 //!             Triangulation    queries (edges, triangles, hull, neighbours);
-//!                              check (check.rs), voronoi() read through rot
+//!                  │           check (check.rs)
+//!             construct        inexact constructions: circumcentre,
+//!                  │           circumradius, feature_size
+//!             voronoi          the dual read through rot: vertices, cells,
+//!                              edges (VoronoiEdge), clipping
 //! ```
 //!
 //! Every combinatorial decision is an exact predicate of `lune-predicates`
@@ -56,6 +60,7 @@
 
 mod bowyer_watson;
 mod check;
+pub mod construct;
 mod divide_conquer;
 mod error;
 mod hilbert;
@@ -65,12 +70,13 @@ mod triangulation;
 mod voronoi;
 
 pub use check::{Broken, Invariant};
+pub use construct::circumcentre;
 pub use error::TriangulationError;
 pub use lune_predicates::Point;
 pub use prepare::{InputScale, MAX_POINTS};
 pub use quadedge::EdgeRef;
 pub use triangulation::{FaceId, Triangulation, VertexId};
-pub use voronoi::{circumcentre, BBox, Cell, Voronoi, VoronoiVertex};
+pub use voronoi::{BBox, Cell, Voronoi, VoronoiEdge, VoronoiVertex};
 
 /// Which algorithm builds the triangulation. Both give the identical result.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]

@@ -16,10 +16,14 @@
 //! The cell of a hull site is unbounded. Its ring holds, where the outer face
 //! would be, two [`VoronoiVertex::Outer`] entries: the points at infinity of
 //! the two Voronoi rays dual to the two hull edges at that site. No far point
-//! is made up; use [`Voronoi::clip`] to draw.
+//! is made up; use [`Voronoi::clip`] to draw. [`Voronoi::edges`] lists the
+//! diagram's edges: segments, rays (dual to hull edges) and, when all points
+//! are collinear, whole lines ([`VoronoiEdge`]).
 
+use crate::construct::circumcentre;
+use crate::quadedge::EdgeRef;
 use crate::triangulation::{FaceId, Triangulation, VertexId};
-use lune_predicates::{lexicographic, Point};
+use lune_predicates::Point;
 
 /// A corner of a Voronoi cell.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -60,6 +64,38 @@ impl Cell {
                 .iter()
                 .all(|v| matches!(v, VoronoiVertex::Inner(_)))
     }
+}
+
+/// A Voronoi edge, the dual of one Delaunay edge `e = a → b` (an *inexact
+/// construction* in its directions and points; which kind it is, and which
+/// Voronoi vertices it joins, is exact: the triangulation's topology).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum VoronoiEdge {
+    /// Dual to an interior edge: the segment between the Voronoi vertices of
+    /// the triangles on its left and on its right ([`Voronoi::vertex`]).
+    Segment {
+        /// The triangle on the left of `e`.
+        left: FaceId,
+        /// The triangle on the right of `e`.
+        right: FaceId,
+    },
+    /// Dual to a hull edge: the ray from the Voronoi vertex of its one
+    /// triangle, outward (away from that triangle, across the hull edge),
+    /// perpendicular to the edge: `(b − a)` turned a quarter towards the outer face.
+    Ray {
+        /// The triangle on the edge's inner side; the ray starts at its Voronoi vertex.
+        from: FaceId,
+        /// Outward direction, `(dx, dy)`, not normalised (the edge's length).
+        direction: [f64; 2],
+    },
+    /// No triangle at all (every point on one line): the whole bisector of
+    /// the two consecutive points `a`, `b`.
+    Line {
+        /// The midpoint of `a` and `b`.
+        through: Point,
+        /// `(b − a)` turned a quarter counter-clockwise, not normalised.
+        direction: [f64; 2],
+    },
 }
 
 /// An axis-aligned box for clipping.
@@ -112,42 +148,6 @@ pub struct Voronoi<'a> {
     centres: Vec<Point>,
 }
 
-/// Circumcentre of the ccw triangle `a, b, c` (an inexact construction):
-/// the Voronoi vertex [`Voronoi::vertex`] gives for that face, bit for bit.
-///
-/// Computed relative to the lexicographically smallest corner (the triple is
-/// rotated first, which keeps it counter-clockwise), so the rounded result
-/// depends on the three points only, not on which corner the mesh happens
-/// to list first: both triangulation algorithms give bit-identical Voronoi
-/// vertices, and so do the constructions built on them (crust, CR's `clip`).
-///
-/// ```
-/// use lune_delaunay::{circumcentre, triangulate, Algorithm, FaceId, Point};
-/// let pts = [Point::new(0., 0.), Point::new(3., 0.1), Point::new(1., 2.), Point::new(2.5, 2.5)];
-/// let t = triangulate(&pts, Algorithm::default())?;
-/// let v = t.voronoi();
-/// for f in 0..t.num_triangles() {
-///     let [a, b, c] = t.triangle(FaceId::from_index(f)).map(|x| t.point(x));
-///     assert_eq!(circumcentre(a, b, c), v.vertices()[f]);
-/// }
-/// # Ok::<(), Box<dyn std::error::Error>>(())
-/// ```
-pub fn circumcentre(a: Point, b: Point, c: Point) -> Point {
-    let (a, b, c) = if lexicographic(a, b).is_le() && lexicographic(a, c).is_le() {
-        (a, b, c)
-    } else if lexicographic(b, c).is_le() {
-        (b, c, a)
-    } else {
-        (c, a, b)
-    };
-    let (bx, by) = (b.x - a.x, b.y - a.y);
-    let (cx, cy) = (c.x - a.x, c.y - a.y);
-    let b2 = bx * bx + by * by;
-    let c2 = cx * cx + cy * cy;
-    let d = 2.0 * (bx * cy - by * cx);
-    Point::new(a.x + (cy * b2 - by * c2) / d, a.y + (bx * c2 - cx * b2) / d)
-}
-
 impl Triangulation {
     /// The Voronoi diagram, read from this triangulation through `rot`.
     pub fn voronoi(&self) -> Voronoi<'_> {
@@ -183,6 +183,35 @@ impl<'a> Voronoi<'a> {
     /// The Voronoi vertex of face `f`: its circumcentre (inexact construction).
     pub fn vertex(&self, f: FaceId) -> Point {
         self.centres[f.index()]
+    }
+
+    /// The Voronoi edge dual to the primal edge `e` (see [`VoronoiEdge`]).
+    pub fn edge(&self, e: EdgeRef) -> VoronoiEdge {
+        let t = self.tri;
+        let (a, b) = (t.point(t.org(e)), t.point(t.dest(e)));
+        let (dx, dy) = (b.x - a.x, b.y - a.y);
+        match (t.left_face(e), t.right_face(e)) {
+            (Some(left), Some(right)) => VoronoiEdge::Segment { left, right },
+            // The outer face is on the right: the ray leaves to the right of a → b.
+            (Some(from), None) => VoronoiEdge::Ray {
+                from,
+                direction: [dy, -dx],
+            },
+            (None, Some(from)) => VoronoiEdge::Ray {
+                from,
+                direction: [-dy, dx],
+            },
+            (None, None) => VoronoiEdge::Line {
+                through: Point::new(0.5 * (a.x + b.x), 0.5 * (a.y + b.y)),
+                direction: [-dy, dx],
+            },
+        }
+    }
+
+    /// Every Voronoi edge once, dual to [`Triangulation::edge_refs`] in that
+    /// order: `(e, the edge dual to e)`.
+    pub fn edges(&self) -> impl Iterator<Item = (EdgeRef, VoronoiEdge)> + '_ {
+        self.tri.edge_refs().map(move |e| (e, self.edge(e)))
     }
 
     /// The cell of `site` (a duplicate maps to its representative).

@@ -299,3 +299,102 @@ proptest! {
         same_voronoi_bits(&p)?;
     }
 }
+
+/// The Voronoi edges: one per Delaunay edge, in `edge_refs` order; a segment
+/// between the two triangles of an interior edge, a ray from the one triangle
+/// of a hull edge pointing away from that triangle's third corner, lines only
+/// when there is no triangle (then one per path edge, through the midpoint,
+/// perpendicular).
+#[test]
+fn voronoi_edges_by_kind() {
+    use lune_delaunay::VoronoiEdge;
+    let pts: Vec<Point> = (0..60)
+        .map(|i| Point::new(((i * 7919) % 101) as f64, ((i * 104_729) % 97) as f64))
+        .collect();
+    let t = dc(&pts);
+    let v = t.voronoi();
+    let (mut segments, mut rays) = (0, 0);
+    for ((e, edge), e2) in v.edges().zip(t.edge_refs()) {
+        assert_eq!(e, e2);
+        let (a, b) = (t.point(t.org(e)), t.point(t.dest(e)));
+        match edge {
+            VoronoiEdge::Segment { left, right } => {
+                assert_eq!((Some(left), Some(right)), (t.left_face(e), t.right_face(e)));
+                segments += 1;
+            }
+            VoronoiEdge::Ray { from, direction } => {
+                // Away from the inner triangle's apex: (apex − a) · direction < 0.
+                let [x, y, z] = t.triangle(from).map(|c| t.point(c));
+                let apex = [x, y, z]
+                    .into_iter()
+                    .find(|&c| c != a && c != b)
+                    .expect("a triangle has a third corner");
+                let dot = (apex.x - a.x) * direction[0] + (apex.y - a.y) * direction[1];
+                assert!(dot < 0.0, "ray points outward");
+                assert_eq!((b.x - a.x) * direction[0] + (b.y - a.y) * direction[1], 0.0);
+                rays += 1;
+            }
+            VoronoiEdge::Line { .. } => panic!("a line with triangles present"),
+        }
+    }
+    assert_eq!(segments + rays, t.num_edges());
+    assert_eq!(rays, t.hull().len());
+    let line = dc(&[Point::new(0., 0.), Point::new(2., 2.), Point::new(4., 4.)]);
+    let lines: Vec<VoronoiEdge> = line.voronoi().edges().map(|(_, e)| e).collect();
+    assert_eq!(lines.len(), 2);
+    for e in lines {
+        let VoronoiEdge::Line { through, direction } = e else {
+            panic!("collinear input gives lines, got {e:?}");
+        };
+        assert!(through == Point::new(1., 1.) || through == Point::new(3., 3.));
+        assert_eq!(
+            direction[0] + direction[1],
+            0.0,
+            "perpendicular to the diagonal"
+        );
+    }
+}
+
+/// `feature_size` is the distance from each site to its nearest Voronoi
+/// vertex (`Voronoi::vertex`), bit for bit; the nearest neighbour without
+/// triangles; 0 for a lone point; duplicates take their representative's.
+#[test]
+fn feature_size_is_the_distance_to_the_nearest_cell_vertex() {
+    use lune_delaunay::construct::{circumradius, circumradius2, feature_size};
+    let mut pts: Vec<Point> = (0..80)
+        .map(|i| {
+            Point::new(
+                ((i * 7919) % 101) as f64 * 0.1,
+                ((i * 104_729) % 97) as f64 * 0.1,
+            )
+        })
+        .collect();
+    pts.push(pts[3]);
+    let t = dc(&pts);
+    let vor = t.voronoi();
+    let f = feature_size(&t);
+    for (i, &fi) in f.iter().enumerate() {
+        let v = t.representative(i);
+        let p = t.point(v);
+        let want = t
+            .faces_around(v)
+            .map(|face| {
+                let q = vor.vertex(face);
+                (q.x - p.x).hypot(q.y - p.y)
+            })
+            .fold(f64::INFINITY, f64::min);
+        assert_eq!(fi.to_bits(), want.to_bits(), "point {i}");
+        let r = t
+            .triangles_around(v)
+            .map(|(a, b)| circumradius(p, t.point(a), t.point(b)))
+            .fold(f64::INFINITY, f64::min);
+        assert!((r - fi).abs() <= 1e-9 * r, "{r} vs {fi}");
+    }
+    assert_eq!(f[pts.len() - 1], f[3]);
+    let path = dc(&[Point::new(0., 0.), Point::new(3., 0.), Point::new(4., 0.)]);
+    assert_eq!(feature_size(&path), vec![3., 1., 1.]);
+    assert_eq!(feature_size(&dc(&[Point::new(5., 5.)])), vec![0.]);
+    let (a, b, c) = (Point::new(0., 0.), Point::new(4., 0.), Point::new(0., 3.));
+    assert_eq!(circumradius2(a, b, c), 6.25);
+    assert_eq!(circumradius(a, b, c), 2.5);
+}

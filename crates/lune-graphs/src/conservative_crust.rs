@@ -5,7 +5,8 @@ use crate::engine::rings::{Rings, NO_FACE};
 use crate::engine::search::DiskSearch;
 use crate::gabriel::gabriel_edge;
 use crate::Graph;
-use lune_delaunay::{circumcentre, Point, Triangulation};
+use lune_delaunay::construct::circumcentre;
+use lune_delaunay::{Point, Triangulation};
 use lune_predicates::{diametral_side, DiskSide};
 
 /// 2^300 (checked in the tests).
