@@ -78,11 +78,11 @@
 //! - N. Amenta, S. Choi, G. Rote, "Incremental constructions con BRIO",
 //!   SoCG 2003. doi:10.1145/777792.777824
 
-use crate::divide_conquer::sort_and_dedup;
+use crate::error::TriangulationError;
 use crate::hilbert::insertion_order;
+use crate::prepare::{prepare_point, sort_and_dedup, InputScale, MAX_POINTS};
 use crate::quadedge::{EdgeRef, QuadEdge, NIL};
-use crate::triangulation::{Triangulation, VertexId, MAX_POINTS, OUTER};
-use crate::TriangulationError;
+use crate::triangulation::{Triangulation, VertexId, OUTER};
 use lune_predicates::{in_circle_perturbed, orient2d, CircleSide, Orientation, Point};
 
 /// Use BRIO rounds for the bulk order (else one Hilbert-sorted round).
@@ -535,6 +535,7 @@ pub(crate) fn triangulate(points: &[Point]) -> Result<Triangulation, Triangulati
     }
     Ok(Triangulation {
         points: points.to_vec(),
+        scale: InputScale::IDENTITY,
         rep,
         num_vertices,
         mesh,
@@ -564,8 +565,26 @@ fn path_triangulation(points: &[Point]) -> Triangulation {
     Triangulation::from_mesh(points.to_vec(), rep, nd, mesh, first)
 }
 
-/// Insert one validated point into `tri`; see [`Triangulation::insert`].
-pub(crate) fn insert(tri: &mut Triangulation, p: Point) -> Result<VertexId, TriangulationError> {
+impl Triangulation {
+    /// Insert one point (Bowyer–Watson), returning its vertex: the new
+    /// input index, or the existing vertex if the point is a duplicate (it is
+    /// still appended to [`Self::points`]).
+    ///
+    /// `p` is in the input's units; it is stored times [`Self::scale`], which
+    /// does not change.
+    ///
+    /// # Errors
+    /// [`TriangulationError::NonFinite`] for a NaN or infinite coordinate,
+    /// [`TriangulationError::OutOfDomain`] if the point, scaled, leaves the
+    /// exact domain (nothing is changed).
+    pub fn insert(&mut self, p: Point) -> Result<VertexId, TriangulationError> {
+        let q = prepare_point(self.points.len(), p, self.scale)?;
+        insert(self, q)
+    }
+}
+
+/// Insert one validated point, in internal units, into `tri`; see [`Triangulation::insert`].
+fn insert(tri: &mut Triangulation, p: Point) -> Result<VertexId, TriangulationError> {
     let idx = tri.points.len();
     if idx >= MAX_POINTS {
         return Err(TriangulationError::TooManyPoints {
@@ -581,7 +600,11 @@ pub(crate) fn insert(tri: &mut Triangulation, p: Point) -> Result<VertexId, Tria
         let mut pts = std::mem::take(&mut tri.points);
         pts.push(p);
         match triangulate(&pts) {
-            Ok(t) => *tri = t,
+            Ok(t) => {
+                let scale = tri.scale;
+                *tri = t;
+                tri.scale = scale;
+            }
             Err(e) => {
                 pts.pop();
                 tri.points = pts;

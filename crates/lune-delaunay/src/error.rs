@@ -1,8 +1,4 @@
-//! The crate's one error type, and the validation done once at entry.
-
-use crate::triangulation::MAX_POINTS;
-use lune_predicates::domain::{in_domain, MAX_DEGREE};
-use lune_predicates::Point;
+//! The crate's one error type (the checks that raise it are in `prepare`).
 
 /// Why a point set cannot be triangulated.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -13,21 +9,38 @@ pub enum TriangulationError {
         /// Input index of the first such point.
         index: usize,
     },
-    /// The point at input index `index` lies outside the exact domain of
-    /// `lune_predicates::domain` for [`MAX_DEGREE`] (degree 6, so that every
-    /// lune predicate, not only the triangulation's degree-4 in-circle, is
-    /// exact on the triangulation's points): a coordinate of magnitude
-    /// `2^163` or more, or one with a set bit below `2^-179`. No rescaling is
-    /// attempted.
+    /// The point at input index `index`, inserted into an existing
+    /// triangulation ([`Triangulation::insert`](crate::Triangulation::insert)),
+    /// does not fit its [`InputScale`](crate::InputScale): once scaled, it
+    /// would lie outside the exact domain of `lune_predicates::domain` for
+    /// [`MAX_DEGREE`](lune_predicates::domain::MAX_DEGREE) (degree 6, so that
+    /// every lune predicate, not only the triangulation's degree-4 in-circle,
+    /// is exact on the triangulation's points): a coordinate of magnitude
+    /// `2^163` or more, or one with a set bit below `2^-179`, in internal
+    /// units. A whole point set given to [`triangulate`](crate::triangulate)
+    /// is rescaled instead.
     OutOfDomain {
         /// Input index of the first such point.
         index: usize,
+    },
+    /// The coordinates span more binary orders of magnitude than the exact
+    /// domain holds, so no power-of-two rescaling brings them all inside:
+    /// every coordinate is a multiple of `2^lowest_bit` and below
+    /// `2^magnitude` in magnitude, and `magnitude - lowest_bit` exceeds
+    /// `allowed_span` (342 for degree 6). E.g. `1e-200` and `1e200` together.
+    DynamicRange {
+        /// `G`: the smallest exponent of a lowest set bit over the coordinates.
+        lowest_bit: i32,
+        /// `H`: every coordinate is below `2^H` in magnitude.
+        magnitude: i32,
+        /// The largest span `H - G` the domain allows.
+        allowed_span: i32,
     },
     /// More points than vertex labels (`u32`) can address.
     TooManyPoints {
         /// Number of points given.
         count: usize,
-        /// The largest number accepted, [`MAX_POINTS`].
+        /// The largest number accepted, [`MAX_POINTS`](crate::MAX_POINTS).
         max: usize,
     },
     /// The requested operation is not available in this build.
@@ -38,11 +51,26 @@ impl core::fmt::Display for TriangulationError {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
         match self {
             TriangulationError::NonFinite { index } => {
-                write!(f, "point {index} has a non-finite coordinate (NaN or infinity)")
+                write!(
+                    f,
+                    "point {index} has a non-finite coordinate (NaN or infinity)"
+                )
             }
             TriangulationError::OutOfDomain { index } => write!(
                 f,
-                "point {index} has a coordinate outside the exact domain (|x| < 2^163, no set bit below 2^-179)"
+                "point {index} has a coordinate outside the exact domain at the triangulation's \
+                 scale (|x| < 2^163, no set bit below 2^-179)"
+            ),
+            TriangulationError::DynamicRange {
+                lowest_bit,
+                magnitude,
+                allowed_span,
+            } => write!(
+                f,
+                "the coordinates span too many binary orders of magnitude for exact predicates: \
+                 finest bit 2^{lowest_bit}, magnitude below 2^{magnitude}, a span of {} where \
+                 the exact domain allows {allowed_span} (no exact power-of-two rescaling fits)",
+                magnitude - lowest_bit
             ),
             TriangulationError::TooManyPoints { count, max } => {
                 write!(f, "{count} points given, at most {max} supported")
@@ -53,81 +81,3 @@ impl core::fmt::Display for TriangulationError {
 }
 
 impl std::error::Error for TriangulationError {}
-
-/// Check one point: finite, then in the domain.
-pub(crate) fn validate_point(index: usize, p: Point) -> Result<(), TriangulationError> {
-    if !p.is_finite() {
-        return Err(TriangulationError::NonFinite { index });
-    }
-    if !in_domain(&[p], MAX_DEGREE) {
-        return Err(TriangulationError::OutOfDomain { index });
-    }
-    Ok(())
-}
-
-/// Check every point once, at entry. Non-finite points are reported before
-/// out-of-domain ones only per point (the first bad point wins).
-pub(crate) fn validate(points: &[Point]) -> Result<(), TriangulationError> {
-    if points.len() > MAX_POINTS {
-        return Err(TriangulationError::TooManyPoints {
-            count: points.len(),
-            max: MAX_POINTS,
-        });
-    }
-    for (i, &p) in points.iter().enumerate() {
-        validate_point(i, p)?;
-    }
-    Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn nan_and_infinity_are_non_finite() {
-        let pts = [
-            Point::new(0., 0.),
-            Point::new(f64::NAN, 1.),
-            Point::new(f64::INFINITY, 0.),
-        ];
-        assert_eq!(
-            validate(&pts),
-            Err(TriangulationError::NonFinite { index: 1 })
-        );
-        let pts = [Point::new(0., f64::NEG_INFINITY)];
-        assert_eq!(
-            validate(&pts),
-            Err(TriangulationError::NonFinite { index: 0 })
-        );
-    }
-
-    #[test]
-    fn huge_and_tiny_are_out_of_domain() {
-        assert_eq!(
-            validate(&[Point::new(1., 1.), Point::new(1e300, 0.)]),
-            Err(TriangulationError::OutOfDomain { index: 1 })
-        );
-        assert_eq!(
-            validate(&[Point::new(1e-300, 0.)]),
-            Err(TriangulationError::OutOfDomain { index: 0 })
-        );
-        assert_eq!(
-            validate(&[Point::new(-0.0, 1e40), Point::new(1e-30, 0.)]),
-            Ok(())
-        );
-        // |x| < 2^163 and no bit below 2^-179 (degree-6 domain).
-        assert_eq!(
-            validate(&[Point::new(2f64.powi(162), 2f64.powi(-179))]),
-            Ok(())
-        );
-        assert_eq!(
-            validate(&[Point::new(2f64.powi(163), 0.)]),
-            Err(TriangulationError::OutOfDomain { index: 0 })
-        );
-        assert_eq!(
-            validate(&[Point::new(1.0, 2f64.powi(-180))]),
-            Err(TriangulationError::OutOfDomain { index: 0 })
-        );
-    }
-}

@@ -1,15 +1,10 @@
 //! The finished triangulation: input points, duplicate map, quad-edge, and
 //! the queries later crates use.
 
+use crate::prepare::InputScale;
 use crate::quadedge::{EdgeRef, QuadEdge, NIL};
-use crate::voronoi::Voronoi;
-use crate::TriangulationError;
 use lune_predicates::{lexicographic, Point};
 use std::cmp::Ordering;
-
-/// The largest number of input points: every label must fit in a `u32`
-/// and the `≈ 12 n` quad-edge slots must be addressable.
-pub const MAX_POINTS: usize = (u32::MAX / 16) as usize;
 
 /// Face label of the outer (unbounded) face, in `org` of dual slots.
 pub(crate) const OUTER: u32 = u32::MAX - 1;
@@ -45,7 +40,7 @@ impl From<VertexId> for usize {
 
 /// A bounded face (triangle). Its index is the triangle's position in
 /// [`Triangulation::triangles`] and the Voronoi vertex's position in
-/// [`Voronoi::vertices`].
+/// [`Voronoi::vertices`](crate::Voronoi::vertices).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct FaceId(pub(crate) u32);
 
@@ -75,8 +70,10 @@ impl FaceId {
 /// each): about 128 bytes per point.
 #[derive(Clone, Debug)]
 pub struct Triangulation {
-    /// Every input point, in input order.
+    /// Every input point in internal units (times `2^scale.exponent()`), in input order.
     pub(crate) points: Vec<Point>,
+    /// The exact rescaling from the input's units to `points`' units.
+    pub(crate) scale: InputScale,
     /// `rep[i]` = input index of the first occurrence of `points[i]`.
     pub(crate) rep: Vec<u32>,
     /// Number of distinct points.
@@ -176,6 +173,7 @@ impl Triangulation {
         }
         Triangulation {
             points,
+            scale: InputScale::IDENTITY,
             rep,
             num_vertices,
             mesh,
@@ -185,10 +183,27 @@ impl Triangulation {
         }
     }
 
-    /// Every input point, in input order, duplicates included.
+    /// Every input point, in input order, duplicates included, in the
+    /// triangulation's INTERNAL units: the input points times `2^k`, where
+    /// `2^k` is [`Self::scale`].
+    ///
+    /// They ARE the input points, bit for bit, whenever the input lies
+    /// inside the exact domain (`|x| < 2^163`, no set bit below `2^-179`:
+    /// all but extreme data), since `k = 0` then. Otherwise map them back
+    /// with [`InputScale::point_to_input`] (exact); [`Self::point`] and
+    /// every construction read from the triangulation (the Voronoi vertices,
+    /// `lune_delaunay::construct`) are in internal units too.
     #[inline]
     pub fn points(&self) -> &[Point] {
         &self.points
+    }
+
+    /// The exact power-of-two rescaling from the input's units to the
+    /// internal units of [`Self::points`] (the identity unless the input
+    /// lies outside the exact domain; see [`InputScale`]).
+    #[inline]
+    pub fn scale(&self) -> InputScale {
+        self.scale
     }
 
     /// Number of distinct points (vertices).
@@ -212,7 +227,7 @@ impl Triangulation {
             .map(|(i, _)| VertexId(i as u32))
     }
 
-    /// The point of vertex `v`.
+    /// The point of vertex `v`, in internal units (see [`Self::points`]).
     #[inline]
     pub fn point(&self, v: VertexId) -> Point {
         self.points[v.index()]
@@ -473,23 +488,6 @@ impl Triangulation {
     /// Every primal edge once (the `r = 0` slot of each live quad).
     pub fn edge_refs(&self) -> impl Iterator<Item = EdgeRef> + '_ {
         self.mesh.live_quads()
-    }
-
-    /// The Voronoi diagram, read from this triangulation through `rot`.
-    pub fn voronoi(&self) -> Voronoi<'_> {
-        Voronoi::new(self)
-    }
-
-    /// Insert one point (Bowyer–Watson), returning its vertex: the new
-    /// input index, or the existing vertex if the point is a duplicate (it is
-    /// still appended to [`Self::points`]).
-    ///
-    /// # Errors
-    /// [`TriangulationError::NonFinite`] or [`TriangulationError::OutOfDomain`]
-    /// for a bad point (nothing is changed).
-    pub fn insert(&mut self, p: Point) -> Result<VertexId, TriangulationError> {
-        crate::error::validate_point(self.points.len(), p)?;
-        crate::bowyer_watson::insert(self, p)
     }
 
     /// Heap bytes held (capacities), for memory reports.
