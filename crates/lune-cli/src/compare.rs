@@ -16,7 +16,6 @@ use std::time::{Duration, Instant};
 
 use clap::{Args, ValueEnum};
 use lune_delaunay::Algorithm;
-use lune_predicates::domain::MAX_DEGREE;
 use lune_predicates::Point;
 use serde_json::json;
 
@@ -458,7 +457,7 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
         }
     }
     let loaded = load(&Source::from_arg(&args.file))?;
-    let tri = triangulate_loaded(&loaded, Algorithm::DivideAndConquer, Some(MAX_DEGREE))?;
+    let tri = triangulate_loaded(&loaded, Algorithm::DivideAndConquer)?;
     report_duplicates(&tri.triangulation);
     let c = compare(&loaded.points, &tri, &args.graphs, args.hull, args.radius)?;
     let title = args.title.clone().unwrap_or_else(|| {
@@ -499,8 +498,7 @@ mod tests {
 
     fn comparison(kinds: &str) -> Comparison {
         let loaded = square_with_centre();
-        let tri = triangulate_loaded(&loaded, Algorithm::DivideAndConquer, Some(MAX_DEGREE))
-            .expect("triangulates");
+        let tri = triangulate_loaded(&loaded, Algorithm::DivideAndConquer).expect("triangulates");
         let kinds: Vec<Spec> = kinds.split(',').map(|k| k.parse().expect("kind")).collect();
         compare(&loaded.points, &tri, &kinds, Hull::Finite, None).expect("compares")
     }

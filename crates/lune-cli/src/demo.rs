@@ -16,7 +16,6 @@ use std::path::{Path, PathBuf};
 
 use clap::Args;
 use lune_delaunay::Algorithm;
-use lune_predicates::domain::MAX_DEGREE;
 use lune_predicates::Point;
 use lune_workbench::metrics::{evaluate, Evaluation};
 use lune_workbench::{Noise, NoiseKind, Sample, Shape};
@@ -130,7 +129,7 @@ fn comparison_of(points: &[Point], graphs: &str) -> Result<Comparison, CliError>
         bytes: Vec::new(),
         parse_time: Default::default(),
     };
-    let tri = triangulate_loaded(&loaded, Algorithm::DivideAndConquer, Some(MAX_DEGREE))?;
+    let tri = triangulate_loaded(&loaded, Algorithm::DivideAndConquer)?;
     compare(points, &tri, &kinds(graphs), Hull::Finite, None)
 }
 

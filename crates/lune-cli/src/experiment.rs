@@ -82,7 +82,7 @@ pub struct ExperimentArgs {
     /// Shapes (default: the smooth closed shapes, spiral and arc).
     #[arg(long)]
     pub shapes: Option<String>,
-    /// Algorithms (default: the library's standard comparison, `standard_algos()`).
+    /// Algorithms, comma-separated labels (default: the standard comparison, listed below).
     #[arg(long)]
     pub algos: Option<String>,
     /// Noise levels of the noisy sweep, or `none`.

@@ -9,7 +9,6 @@ use std::time::{Duration, Instant};
 use clap::{Args, ValueEnum};
 use lune_delaunay::Algorithm;
 use lune_methods::{MethodError, Output, Param, Spec};
-use lune_predicates::domain::MAX_DEGREE;
 use lune_predicates::Point;
 use lune_reconstruct::HullPolicy;
 
@@ -209,7 +208,7 @@ pub fn graph_svg(kind: &Spec, points: &[Point], edges: &[(u32, u32)]) -> String 
 /// Bad input or usage ([`CliError`], exit 2); a failed write (exit 1, or quiet on a closed pipe).
 pub fn run(args: &GraphArgs) -> Result<(), CliError> {
     let loaded = load(&Source::from_arg(&args.file))?;
-    let tri = triangulate_loaded(&loaded, Algorithm::DivideAndConquer, Some(MAX_DEGREE))?;
+    let tri = triangulate_loaded(&loaded, Algorithm::DivideAndConquer)?;
     report_duplicates(&tri.triangulation);
     let spec = with_options(args.kind, args.hull, args.radius, &tri)?;
     let graph_start = Instant::now();

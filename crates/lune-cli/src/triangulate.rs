@@ -156,7 +156,7 @@ pub fn triangulation_svg(
 /// Bad input or usage ([`CliError`], exit 2); a failed write (exit 1, or quiet on a closed pipe).
 pub fn run(args: &TriangulateArgs) -> Result<(), CliError> {
     let loaded = load(&Source::from_arg(&args.file))?;
-    let tri = triangulate_loaded(&loaded, args.algo.algorithm(), None)?;
+    let tri = triangulate_loaded(&loaded, args.algo.algorithm())?;
     let t = &tri.triangulation;
     report_duplicates(t);
     let out_start = std::time::Instant::now();

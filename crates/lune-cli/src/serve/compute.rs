@@ -10,7 +10,10 @@ use std::collections::HashMap;
 use std::sync::{Mutex, OnceLock};
 use std::time::Instant;
 
-use lune_delaunay::{triangulate, Algorithm, Point, Triangulation, TriangulationError};
+use lune_delaunay::construct::feature_size;
+use lune_delaunay::{
+    triangulate, Algorithm, Point, Triangulation, TriangulationError, VoronoiEdge,
+};
 use lune_graphs::GraphStats;
 use lune_methods::Param;
 use lune_workbench::sample::Prepared;
@@ -260,10 +263,34 @@ fn layer_out(
     if m.takes(Param::Hull) {
         spec = spec.with_hull(req.hull).map_err(|e| e.to_string())?;
     }
+    let scale = tri.scale();
     if let (true, Some(r)) = (m.takes(Param::Radius), req.radius) {
-        spec = spec.with_radius(r).map_err(|e| e.to_string())?;
+        spec = spec
+            .with_radius(scale.to_internal(r))
+            .map_err(|e| e.to_string())?;
     }
-    let out = spec.run(tri).map_err(|e| e.to_string())?;
+    let mut out = spec.run(tri).map_err(|e| e.to_string())?;
+    // Constructions back in the input's units (the identity unless the
+    // triangulation rescaled the input).
+    if let Some(p) = &mut out.points {
+        p.iter_mut().for_each(|q| *q = scale.point_to_input(*q));
+    }
+    for d in &mut out.deleted {
+        (d.length, d.d_i, d.d_j) = (
+            scale.to_input(d.length),
+            scale.to_input(d.d_i),
+            scale.to_input(d.d_j),
+        );
+    }
+    if let Some(f) = &mut out.filtered {
+        f.rho = f.rho.map(|r| scale.to_input(r));
+        f.radius = f.radius.map(|r| scale.to_input(r));
+        for c in &mut f.circles {
+            c.centre = scale.point_to_input(c.centre);
+            c.radius = scale.to_input(c.radius);
+            c.filtered = c.filtered.map(|p| scale.point_to_input(p));
+        }
+    }
     let edges: Vec<(usize, usize)> = out
         .graph
         .edges()
@@ -357,20 +384,33 @@ fn hierarchy_json(tri: &Triangulation) -> Value {
 /// outward) and, when there is no triangle (all points collinear), `lines`
 /// `[px, py, dx, dy]`: the bisectors of consecutive points.
 fn voronoi_json(tri: &Triangulation) -> VoronoiJson {
+    let scale = tri.scale();
     let vor = tri.voronoi();
-    let vertices = vor.vertices().iter().map(|p| [p.x, p.y]).collect();
+    let vertices = vor
+        .vertices()
+        .iter()
+        .map(|&p| {
+            let p = scale.point_to_input(p);
+            [p.x, p.y]
+        })
+        .collect();
     let mut edges = Vec::new();
     let mut rays = Vec::new();
     let mut lines = Vec::new();
-    for e in tri.edge_refs() {
-        let (a, b) = (tri.point(tri.org(e)), tri.point(tri.dest(e)));
-        let (dx, dy) = (b.x - a.x, b.y - a.y);
-        match (tri.left_face(e), tri.right_face(e)) {
-            (Some(l), Some(r)) => edges.push((l.index(), r.index())),
-            // The outer face is on the right: the ray leaves to the right of a→b.
-            (Some(l), None) => rays.push((l.index(), dy, -dx)),
-            (None, Some(r)) => rays.push((r.index(), -dy, dx)),
-            (None, None) => lines.push([0.5 * (a.x + b.x), 0.5 * (a.y + b.y), -dy, dx]),
+    for (_, e) in vor.edges() {
+        match e {
+            VoronoiEdge::Segment { left, right } => edges.push((left.index(), right.index())),
+            VoronoiEdge::Ray {
+                from,
+                direction: [dx, dy],
+            } => rays.push((from.index(), dx, dy)),
+            VoronoiEdge::Line {
+                through,
+                direction: [dx, dy],
+            } => {
+                let p = scale.point_to_input(through);
+                lines.push([p.x, p.y, dx, dy]);
+            }
         }
     }
     VoronoiJson {
@@ -388,36 +428,6 @@ struct VoronoiJson {
     edges: Vec<(usize, usize)>,
     rays: Vec<(usize, f64, f64)>,
     lines: Vec<[f64; 4]>,
-}
-
-/// The thesis's local feature size estimate at each vertex: the distance from
-/// the site to the nearest vertex of its Voronoi cell (= the smallest
-/// circumradius of its Delaunay triangles; a construction). A site with no
-/// triangle (collinear input) takes the distance to its nearest Delaunay
-/// neighbour; a lone site takes 0. Indexed by input index (duplicates get
-/// their representative's value).
-fn feature_size(tri: &Triangulation) -> Vec<f64> {
-    let vor = tri.voronoi();
-    let pts = tri.points();
-    let mut f = vec![0.0; pts.len()];
-    for v in tri.vertices() {
-        let p = tri.point(v);
-        let dist = |q: Point| (q.x - p.x).hypot(q.y - p.y);
-        let mut best = tri
-            .faces_around(v)
-            .map(|face| dist(vor.vertex(face)))
-            .fold(f64::INFINITY, f64::min);
-        if !best.is_finite() {
-            best = tri
-                .neighbors(v)
-                .map(|u| dist(tri.point(u)))
-                .fold(f64::INFINITY, f64::min);
-        }
-        f[v.index()] = if best.is_finite() { best } else { 0.0 };
-    }
-    (0..pts.len())
-        .map(|i| f[tri.representative(i).index()])
-        .collect()
 }
 
 /// SplitMix64 (Steele, Lea, Flood, OOPSLA 2014): a small, seedable,
@@ -441,10 +451,12 @@ impl SplitMix64 {
 
 /// The thesis's noise model on a point set without a known curve: each
 /// reference point `p` is replaced by `copies` points uniform in the disk of
-/// radius `eps / 2 * f(p)` around it ([`feature_size`]), deterministic in
-/// `seed`. Output order: the copies of point 0, then of point 1, ...
+/// radius `eps / 2 * f(p)` around it (`lune_delaunay::construct::feature_size`),
+/// deterministic in `seed`, in input units. Output order: the copies of point
+/// 0, then of point 1, ...
 fn noisy_copy(tri: &Triangulation, noise: &NoiseOptions) -> Vec<Point> {
     let f = feature_size(tri);
+    let scale = tri.scale();
     let mut rng = SplitMix64(noise.seed);
     let mut out = Vec::with_capacity(tri.points().len() * noise.copies);
     for (p, &fp) in tri.points().iter().zip(&f) {
@@ -452,7 +464,7 @@ fn noisy_copy(tri: &Triangulation, noise: &NoiseOptions) -> Vec<Point> {
         for _ in 0..noise.copies {
             let r = r_max * rng.unit().sqrt();
             let t = std::f64::consts::TAU * rng.unit();
-            out.push(Point::new(p.x + r * t.cos(), p.y + r * t.sin()));
+            out.push(scale.point_to_input(Point::new(p.x + r * t.cos(), p.y + r * t.sin())));
         }
     }
     out
