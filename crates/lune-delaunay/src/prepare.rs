@@ -25,9 +25,7 @@
 //! units ([`InputScale::to_input`] gives them back bit for bit).
 
 use crate::error::TriangulationError;
-use lune_predicates::domain::{
-    exponents, highest_exponent, in_domain, lowest_exponent, MAX_DEGREE,
-};
+use lune_predicates::domain::{in_domain, DomainError, Scale, MAX_DEGREE};
 use lune_predicates::Point;
 use std::borrow::Cow;
 
@@ -111,44 +109,25 @@ impl InputScale {
     /// # Complexity
     /// One pass over the coordinates, O(n).
     pub fn for_points(points: &[Point]) -> Result<InputScale, TriangulationError> {
-        // Over non-zero coordinates: the smallest lowest-bit exponent and
-        // the largest magnitude exponent (`lune_predicates::domain::exponents`).
-        let (mut g_min, mut h_max) = (i32::MAX, i32::MIN);
-        for (index, p) in points.iter().enumerate() {
-            if !p.is_finite() {
-                return Err(TriangulationError::NonFinite { index });
+        match Scale::for_points(points, MAX_DEGREE) {
+            Ok(s) => Ok(InputScale {
+                exponent: s.exponent(),
+            }),
+            Err(DomainError::NotFinite { index }) => Err(TriangulationError::NonFinite { index }),
+            Err(DomainError::DynamicRange {
+                lowest_bit,
+                magnitude,
+                allowed_span,
+                ..
+            }) => Err(TriangulationError::DynamicRange {
+                lowest_bit,
+                magnitude,
+                allowed_span,
+            }),
+            Err(e @ DomainError::UnsupportedDegree { .. }) => {
+                unreachable!("MAX_DEGREE is a supported degree: {e}")
             }
-            for c in [p.x, p.y] {
-                if c != 0.0 {
-                    let (g, h) = exponents(c);
-                    g_min = g_min.min(g);
-                    h_max = h_max.max(h);
-                }
-            }
         }
-        if h_max == i32::MIN {
-            return Ok(InputScale::IDENTITY); // no points, or all zero
-        }
-        let (lowest, highest) = (lowest_exponent(MAX_DEGREE), highest_exponent(MAX_DEGREE));
-        // The points times 2^k are inside iff k_lo <= k <= k_hi.
-        let (k_lo, k_hi) = (lowest - g_min, highest - h_max);
-        if k_lo > k_hi {
-            return Err(TriangulationError::DynamicRange {
-                lowest_bit: g_min,
-                magnitude: h_max,
-                allowed_span: highest - lowest,
-            });
-        }
-        let exponent = if (k_lo..=k_hi).contains(&0) {
-            0
-        } else {
-            (1 - h_max).clamp(k_lo.max(-1022), k_hi.min(1023))
-        };
-        debug_assert!(
-            (k_lo..=k_hi).contains(&exponent),
-            "rescaling exponent {exponent} moves the points inside the domain"
-        );
-        Ok(InputScale { exponent })
     }
 
     /// The exponent `k` of the factor `2^k` (input to internal).

@@ -192,8 +192,10 @@ impl Scale {
     pub const IDENTITY: Scale = Scale { exponent: 0 };
 
     /// The scale that brings `points` inside the domain of degree `degree`:
-    /// the identity when they are inside already, else the power of two
-    /// closest to 1 that moves them inside.
+    /// the identity when they are inside already, else the power of two that
+    /// brings the largest magnitude just below `2^1`, or as near to that as
+    /// the domain allows (the middle of the domain, where constructions from
+    /// the points, such as circumcentres, have room on both sides).
     ///
     /// # Errors
     /// [`DomainError::NotFinite`] for a NaN or infinite coordinate,
@@ -229,13 +231,17 @@ impl Scale {
                 allowed_span: h_max - g_min,
             });
         }
-        let exponent = if g < g_min {
-            g_min - g
-        } else if h > h_max {
-            h_max - h
-        } else {
+        // The points times 2^k are inside iff k_lo <= k <= k_hi.
+        let (k_lo, k_hi) = (g_min - g, h_max - h);
+        let exponent = if (k_lo..=k_hi).contains(&0) {
             0
+        } else {
+            (1 - h).clamp(k_lo.max(-1022), k_hi.min(1023))
         };
+        debug_assert!(
+            (k_lo..=k_hi).contains(&exponent),
+            "rescaling exponent {exponent} moves the points inside the domain"
+        );
         Ok(Scale { exponent })
     }
 

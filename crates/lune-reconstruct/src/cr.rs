@@ -52,6 +52,7 @@
 use core::cmp::Ordering;
 use core::fmt;
 
+use lune_delaunay::construct::circumradius2;
 use lune_delaunay::{triangulate, Algorithm, BBox, Triangulation, TriangulationError, VertexId};
 use lune_predicates::{compare_circumradius, compare_distance, Point};
 
@@ -155,20 +156,6 @@ impl From<TriangulationError> for CrError {
     }
 }
 
-/// Squared circumradius `|ab|² |bc|² |ca|² / (4 O²)` as an `f64` (inexact;
-/// `∞` for a collinear triple). No `hypot`: this is on the hot path.
-pub(crate) fn circumradius2_f64(a: Point, b: Point, c: Point) -> f64 {
-    let (abx, aby) = (b.x - a.x, b.y - a.y);
-    let (acx, acy) = (c.x - a.x, c.y - a.y);
-    let (bcx, bcy) = (c.x - b.x, c.y - b.y);
-    let o = abx * acy - aby * acx;
-    if o == 0.0 {
-        f64::INFINITY
-    } else {
-        (abx * abx + aby * aby) * (acx * acx + acy * acy) * (bcx * bcx + bcy * bcy) / (4.0 * o * o)
-    }
-}
-
 /// A site's Voronoi cell as the hull policy reads it: the one interpretation
 /// of [`HullPolicy`], shared by CR (`d_i`, the farthest cell vertex) and
 /// CRWN's `rho` (the nearest).
@@ -223,7 +210,7 @@ impl<'t> Cells<'t> {
             Cell::Infinite => Vec::new(),
             Cell::Triangles(tris) => tris
                 .iter()
-                .map(|&(a, b)| circumradius2_f64(p, t.point(a), t.point(b)).sqrt())
+                .map(|&(a, b)| circumradius2(p, t.point(a), t.point(b)).sqrt())
                 .collect(),
             Cell::Corners(cs) => cs.iter().map(|q| (q.x - p.x).hypot(q.y - p.y)).collect(),
         }

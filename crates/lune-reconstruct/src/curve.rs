@@ -11,8 +11,8 @@
 //!    Dey–Mehlhorn–Ramos 1999): Gabriel edges whose diametral disk holds no
 //!    Voronoi vertex. It never keeps a rung across a thin part (the Voronoi
 //!    vertices of the medial axis sit inside the rung's disk) and it keeps the
-//!    edges at the ends of open curves; on the measured sweep it was the
-//!    best of the classic methods.
+//!    edges at the ends of open curves; on the sweeps of
+//!    docs/reconstruction.md it is the best of the classic methods.
 //! 2. **Degree cap**: a vertex of degree `> 2` keeps its two shortest edges
 //!    (exact [`compare_distance`], ties by index); an edge survives when both
 //!    of its ends keep it. The output has maximum degree 2.

@@ -186,8 +186,8 @@ fn end_matching_runs_in_rounds_until_no_end_joins() {
 fn the_star_tips_are_routed_through() {
     // At a 36-degree tip the conservative crust drops both true edges and
     // keeps the short cut between the tip's neighbours (or leaves them as
-    // two ends); step 5 puts the isolated tip back. Before the step no star
-    // instance here was exact (five isolated tips each).
+    // two ends); step 5 puts the isolated tip back (without it, every star
+    // instance here has five isolated tips).
     let p = Shape::named("star").unwrap().prepare();
     for f in [0.1, 0.2, 0.35, 0.5] {
         let s = p.piecewise(f * p.shortest_piece(), 0.0, 0).unwrap();

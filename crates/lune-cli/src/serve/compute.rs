@@ -27,10 +27,9 @@ use super::api::{
     MAX_POINTS,
 };
 
-/// The largest point set CRWN runs on in a request: lune-reconstruct's filter
-/// takes 0.06 s on 20 000 points and 1.0 s on 10^5 (a clean `blob` sample,
-/// release build; its prune circles hold Θ(n) points on clean dense samples,
-/// so the cost grows about quadratically: 82 s at 10^6), which would stall the
+/// The largest point set CRWN runs on in a request: its prune circles hold
+/// Θ(n) points on clean dense samples, so the filter's cost grows about
+/// quadratically (docs/performance.md has the figures), which would stall the
 /// page above this; above it the layer is reported in `errors`.
 pub(crate) const MAX_CRWN_POINTS: usize = 100_000;
 
@@ -153,7 +152,7 @@ fn edges_json(edges: &[(usize, usize)]) -> Value {
 
 /// One layer's JSON. The big ones (edge lists, the Voronoi diagram) are
 /// typed so that serde writes them straight out, without a `Value` per
-/// element (at 10^5 points that was most of the answer's cost).
+/// element (which would dominate the answer's cost on large inputs).
 enum LayerJson {
     /// `{"edges": [[i, j], ...]}`.
     Edges(Vec<(usize, usize)>),
