@@ -69,29 +69,6 @@ pub struct InputScale {
     exponent: i32,
 }
 
-/// `2^k` for `-1022 <= k <= 1023`, exactly.
-#[inline]
-fn pow2(k: i32) -> f64 {
-    debug_assert!(
-        (-1022..=1023).contains(&k),
-        "pow2 exponent {k} outside the normal range"
-    );
-    f64::from_bits(((k + 1023) as u64) << 52)
-}
-
-/// `v · 2^k` for any `k` in `-1023..=1023` (in two steps when `2^k` itself
-/// is not a normal `f64`).
-#[inline]
-fn scale_by(v: f64, k: i32) -> f64 {
-    if k == 0 {
-        v
-    } else if (-1022..=1023).contains(&k) {
-        v * pow2(k)
-    } else {
-        v * pow2(k / 2) * pow2(k - k / 2)
-    }
-}
-
 impl InputScale {
     /// No rescaling: internal coordinates are the input's.
     pub const IDENTITY: InputScale = InputScale { exponent: 0 };
@@ -145,13 +122,13 @@ impl InputScale {
     /// A coordinate or length in the input's units, in internal units: `v · 2^k`.
     #[inline]
     pub fn to_internal(self, v: f64) -> f64 {
-        scale_by(v, self.exponent)
+        Scale::from_exponent(self.exponent).apply_value(v)
     }
 
     /// A coordinate or length in internal units, in the input's units: `v · 2^-k`.
     #[inline]
     pub fn to_input(self, v: f64) -> f64 {
-        scale_by(v, -self.exponent)
+        Scale::from_exponent(self.exponent).invert_value(v)
     }
 
     /// [`Self::to_internal`] of both coordinates.

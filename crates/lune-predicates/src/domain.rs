@@ -171,6 +171,20 @@ fn pow2(s: i32) -> f64 {
     f64::from_bits(((s + 1023) as u64) << 52)
 }
 
+/// `x · 2^k` for `-1023 ≤ k ≤ 1023`, in two steps when `2^k` is not a normal
+/// `f64` (`2^-1023`): each step is exact whenever the intermediate and the
+/// result are representable without rounding, as they are for coordinates
+/// of a set [`Scale::for_points`] was computed for.
+fn scale_by(x: f64, k: i32) -> f64 {
+    if k == 0 {
+        x
+    } else if (-1022..=1023).contains(&k) {
+        x * pow2(k)
+    } else {
+        x * pow2(k / 2) * pow2(k - k / 2)
+    }
+}
+
 /// Whether every predicate of degree at most `degree` is exact on these points as they are.
 pub fn in_domain(points: &[Point], degree: u32) -> bool {
     matches!(Scale::for_points(points, degree), Ok(s) if s.is_identity())
@@ -266,22 +280,14 @@ impl Scale {
     /// Multiplies one value by `2^s`; exact for the coordinates of the set
     /// the scale was computed for (they stay inside the domain).
     pub fn apply_value(self, x: f64) -> f64 {
-        if self.exponent == 0 {
-            x
-        } else {
-            x * pow2(self.exponent)
-        }
+        scale_by(x, self.exponent)
     }
 
     /// Divides one value by `2^s`; exact for values that [`Scale::apply_value`]
     /// produced. For other values (e.g. a circumcentre constructed from
     /// scaled points) it is one correctly rounded operation.
     pub fn invert_value(self, x: f64) -> f64 {
-        if self.exponent == 0 {
-            x
-        } else {
-            x * pow2(-self.exponent)
-        }
+        scale_by(x, -self.exponent)
     }
 
     /// The point scaled by `2^s`.
