@@ -81,9 +81,8 @@ impl Axis {
 /// Ranges of at most this many points are cut vertically only (sorted along
 /// `X`, Guibas–Stolfi's plain recursion below), not alternately: one small
 /// sort is cheaper than a median selection per level, and at this size the
-/// strips stay short. Measured (CPU s, min of 5–9 runs, 12–32 tried):
-/// 16 is 5–15 % faster than alternating down to the leaves on 10^6 uniform,
-/// grid and limaçon points and 10^5 circle points, and even on 10^5 uniform.
+/// strips stay short (the value is the fastest of those tried on uniform,
+/// grid, limaçon and circle points, `docs/performance.md`).
 const VERTICAL_BELOW: usize = 16;
 
 /// Dwyer's alternating cuts: rearrange `v` so that at every node of the

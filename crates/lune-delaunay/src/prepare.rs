@@ -305,8 +305,7 @@ const RADIX_MIN: usize = 1 << 10;
 /// Above this many points [`sort_keyed`] is a comparison sort too: once the
 /// two 24-byte-record arrays outgrow the cache, each radix pass's scattered
 /// writes cost more than pattern-defeating quicksort's cache-friendly
-/// partitions (measured: radix 2x faster at 10^5 uniform points, 1.4–2x
-/// slower from 3·10^5 up).
+/// partitions (the bound is where the two cross, `docs/performance.md`).
 const RADIX_MAX: usize = 1 << 17;
 /// Bits per digit of the radix passes on `kx` (six passes cover 64 bits).
 const DIGIT_BITS: u32 = 11;

@@ -71,9 +71,8 @@ fn voronoi_vertex_in_domain(c: Point) -> Option<Point> {
 /// the sites of any open disk around `m` that holds `p` induce a connected
 /// subgraph containing `p` (`q` is joined to `p` by the edge itself); a
 /// search from `p` that enters every site passing an `f64` test admitting a
-/// superset of that disk visits all of them. Before the fourth session the
-/// disk was `B(p, 2.5|pq|)` (with `FLAT = 8`), 4.3 times the area. The
-/// bound is tight: the tests reach corners at `1.2065|pq|`.
+/// superset of that disk visits all of them. The bound is tight: the tests
+/// reach corners at `1.2065|pq|`.
 ///
 /// # Exactness
 /// Circumcentres are *inexact* constructions (lune-delaunay's, snapped by
