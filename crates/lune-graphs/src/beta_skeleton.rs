@@ -1,8 +1,8 @@
 //! Beta-skeletons for `beta >= 1`: lune-based and circle-based, open regions.
 
+use crate::engine::local::gabriel_edge;
 use crate::engine::rings::Rings;
 use crate::engine::search::DiskSearch;
-use crate::gabriel::gabriel_edge;
 use crate::unionfind::UnionFind;
 use crate::{Graph, GraphError};
 use core::cmp::Ordering;

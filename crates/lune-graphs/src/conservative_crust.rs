@@ -1,9 +1,9 @@
 //! The conservative crust (Dey–Mehlhorn–Ramos 1999): Gabriel edges whose
 //! diametral disk holds no Voronoi vertex.
 
+use crate::engine::local::gabriel_edge;
 use crate::engine::rings::{Rings, NO_FACE};
 use crate::engine::search::DiskSearch;
-use crate::gabriel::gabriel_edge;
 use crate::Graph;
 use lune_delaunay::construct::circumcentre;
 use lune_delaunay::{Point, Triangulation};

@@ -1,9 +1,9 @@
 //! The Gabriel graph (closed diametral disk), from the Delaunay triangulation.
 
+use crate::engine::local::gabriel_edge;
 use crate::engine::scan::Scan;
 use crate::Graph;
 use lune_delaunay::Triangulation;
-use lune_predicates::{diametral_side, DiskSide, Point};
 
 /// The Gabriel graph: `pq` is an edge iff no other point lies in the CLOSED
 /// disk with diameter `pq`.
@@ -33,7 +33,7 @@ use lune_predicates::{diametral_side, DiskSide, Point};
 /// O(n) after the triangulation: one predicate per (edge, triangle).
 ///
 /// # Exactness
-/// Exact: [`diametral_side`] only.
+/// Exact: [`diametral_side`](lune_predicates::diametral_side) only.
 ///
 /// # Degenerate input
 /// Duplicates merged (the first occurrence); collinear input: every path edge
@@ -64,18 +64,4 @@ pub fn gabriel(t: &Triangulation) -> Graph {
         }
     });
     sc.graph(edges)
-}
-
-/// The Gabriel test of a DELAUNAY edge `ab`, given the apexes of its (at most
-/// two) triangles (none on a side of the outer face; read lazily, so a
-/// rejected first apex spares the second one's load): every apex strictly
-/// outside the closed diametral disk of `ab`. By the lemma of [`gabriel`] this
-/// is the whole Gabriel test of a Delaunay edge, used by every graph that
-/// starts from the Gabriel edges (Gabriel, RNG, EMST, beta = 1 and the
-/// beta-skeletons' filter, the conservative crust). Exact ([`diametral_side`]).
-#[inline]
-pub(crate) fn gabriel_edge(pa: Point, pb: Point, apexes: impl IntoIterator<Item = Point>) -> bool {
-    apexes
-        .into_iter()
-        .all(|c| diametral_side(pa, pb, c) == DiskSide::Outside)
 }

@@ -23,8 +23,8 @@
 //! The float keys and the exact length order are in [`super::length`].
 
 use super::length::{certainly_shorter, key, length_order, record, unpack};
+use super::local::gabriel_edge;
 use super::search::DiskSearch;
-use crate::gabriel::gabriel_edge;
 use crate::unionfind::UnionFind;
 use crate::Graph;
 use core::cmp::Ordering;

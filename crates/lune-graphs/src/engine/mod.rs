@@ -15,8 +15,10 @@
 //!        │             vertex ids in a spatially coherent order
 //!        ├── search    DiskSearch: every site inside an open disk, by a
 //!        │             graph search from a site in it (complete)
-//!        └── length    squared-length keys, certified comparison, exact
-//!                      length order (radix + exact fix-up of near ties)
+//!        ├── length    squared-length keys, certified comparison, exact
+//!        │             length order (radix + exact fix-up of near ties)
+//!        └── local     gabriel_edge: the one Gabriel test of a Delaunay edge
+//!                      on its two apexes
 //! ```
 //!
 //! # Which substrate for which graph
@@ -33,6 +35,8 @@
 //!   complete witness searches of the RNG, the beta-skeletons and the
 //!   conservative crust.
 //! - [`length`]: Kruskal's order, the RNG's and the searches' early exits.
+//! - [`local::gabriel_edge`]: every graph that starts from the Gabriel edges,
+//!   on whichever substrate it runs.
 //!
 //! # Invariants
 //! - Every decision is an exact predicate of `lune-predicates`. A float key
@@ -66,6 +70,7 @@
 
 pub(crate) mod chunked;
 pub(crate) mod length;
+pub(crate) mod local;
 pub(crate) mod rings;
 pub(crate) mod scan;
 pub(crate) mod search;
