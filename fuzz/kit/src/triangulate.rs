@@ -13,8 +13,10 @@
 //! scaled by `2^e`; a few inputs are scaled out of the domain on purpose.
 //!
 //! # Property
-//! * Out-of-domain input: `TriangulationError::OutOfDomain` naming the first
-//!   bad point (recomputed here), never a panic and never a triangulation.
+//! * Input outside the domain is rescaled by `triangulate` (an exact power of
+//!   two) and triangulated like any other; only a set whose coordinates span
+//!   more binary orders than the domain holds is refused, with
+//!   `TriangulationError::DynamicRange` (recomputed here), never a panic.
 //! * Otherwise `check()` passes; duplicates map to their first occurrence;
 //!   no input point is strictly inside any triangle's circumcircle
 //!   (`empty_circle_violations`, exact); the edges are those of the triangles,
@@ -212,22 +214,29 @@ fn triangles(t: &Triangulation) -> Vec<[usize; 3]> {
 }
 
 /// The error `triangulate` must return, recomputed from the documented
-/// domain: each point on its own inside `lune_predicates::domain` for
-/// `MAX_DEGREE` (every coordinate a multiple of `2^lowest_exponent(6)` and
-/// below `2^highest_exponent(6)` in magnitude), bits read by `span_of`.
+/// domain: a non-finite coordinate, or coordinates whose lowest set bit and
+/// magnitude (read by `span_of`) span more binary orders than the degree-6
+/// domain holds, so that no power of two moves them inside.
 fn expected_error(points: &[[f64; 2]]) -> Option<TriangulationError> {
     use lune_predicates::domain::{highest_exponent, lowest_exponent, MAX_DEGREE};
+    let (mut g_min, mut h_max) = (i32::MAX, i32::MIN);
     for (index, p) in points.iter().enumerate() {
         if !p[0].is_finite() || !p[1].is_finite() {
             return Some(TriangulationError::NonFinite { index });
         }
         if let Some((g, h)) = span_of(p) {
-            if g < lowest_exponent(MAX_DEGREE) || h > highest_exponent(MAX_DEGREE) {
-                return Some(TriangulationError::OutOfDomain { index });
-            }
+            g_min = g_min.min(g);
+            h_max = h_max.max(h);
         }
     }
-    None
+    let allowed_span = highest_exponent(MAX_DEGREE) - lowest_exponent(MAX_DEGREE);
+    (h_max != i32::MIN && h_max - g_min > allowed_span).then_some(
+        TriangulationError::DynamicRange {
+            lowest_bit: g_min,
+            magnitude: h_max,
+            allowed_span,
+        },
+    )
 }
 
 /// Run the property of the module docs on one case.
@@ -286,6 +295,8 @@ pub fn check_points(a: &[[f64; 2]]) -> Result<(), String> {
                 }
             }
             Err(TriangulationError::Unsupported(_)) => {}
+            // The prefix has its own scale; the last point may not fit it.
+            Err(TriangulationError::OutOfDomain { .. }) if t2.scale() != t.scale() => {}
             Err(e) => return Err(format!("insert failed: {e}")),
         }
     }
