@@ -94,9 +94,13 @@ fn edges_of(t: &Triangulation) -> Vec<(u32, u32)> {
 pub fn check(case: &GraphsCase) -> Result<(), String> {
     let pts: Vec<Point> = case.points.iter().map(|&p| Point::from(p)).collect();
     let Ok(t) = triangulate(&pts, Algorithm::DivideAndConquer) else {
-        return Ok(()); // out of the domain: the triangulate target checks the error
+        return Ok(()); // no power of two fits: the triangulate target checks the error
     };
-    let a = &case.points;
+    // The oracles run on the triangulation's points: the input times the
+    // exact power of two `triangulate` chose (the identity inside the
+    // domain), so that they and lune see the same Voronoi vertices.
+    let internal: Vec<[f64; 2]> = t.points().iter().map(|p| [p.x, p.y]).collect();
+    let a = &internal;
     let same = |name: &str, got: &g::Graph, want: Vec<(u32, u32)>| -> Result<(), String> {
         if got.edges() == want.as_slice() {
             Ok(())
