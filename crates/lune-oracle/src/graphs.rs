@@ -14,6 +14,7 @@
 //! Costs: O(n³) for the skeletons, O(n²) for the NNG and the MST; meant for
 //! n up to a few hundred.
 
+use crate::predicates::compare_sqrt_sum;
 use core::cmp::Ordering;
 use num_bigint::BigInt;
 use num_traits::{Signed, Zero};
@@ -220,6 +221,30 @@ pub fn nng(points: &[[f64; 2]]) -> Vec<Edge> {
                 if dq.as_ref() == Some(min) {
                     out.push(pts.edge(p, q));
                 }
+            }
+        }
+    }
+    finish(out)
+}
+
+/// Sphere-of-influence graph (Toussaint): with `r_p` the distance from `p`
+/// to its nearest other distinct point, `pq` iff `|pq| ≤ r_p + r_q` (closed:
+/// ties kept). Nearest-neighbour distances and every pair by brute force,
+/// the comparison by [`compare_sqrt_sum`] on exact squared lengths. O(n²).
+pub fn sig(points: &[[f64; 2]]) -> Vec<Edge> {
+    let pts = ExactPoints::new(points);
+    let n = pts.len();
+    let r2: Vec<Option<BigInt>> = (0..n)
+        .map(|p| (0..n).filter(|&q| q != p).map(|q| pts.dist2(p, q)).min())
+        .collect();
+    let mut out = Vec::new();
+    for p in 0..n {
+        for q in p + 1..n {
+            let (Some(rp), Some(rq)) = (&r2[p], &r2[q]) else {
+                continue;
+            };
+            if compare_sqrt_sum(&pts.dist2(p, q), rp, rq) != Ordering::Greater {
+                out.push(pts.edge(p, q));
             }
         }
     }
@@ -577,6 +602,46 @@ mod tests {
         assert_eq!(mst_squared_lengths(&pts).len(), 1);
         assert!(is_spanning_tree(&pts, &[(0, 1)]));
         assert!(!is_spanning_tree(&pts, &[(0, 3)]));
+    }
+
+    #[test]
+    fn sig_of_a_rhombus_has_both_diagonals() {
+        // r = √5 at (0,0), (4,0); r = 2 at (2,±1): 4 ≤ 2√5 and 2 ≤ 4, no side
+        // (√5 ≤ √5 + 2 holds: every side too).
+        let pts = [[0.0, 0.0], [4.0, 0.0], [2.0, 1.0], [2.0, -1.0]];
+        assert_eq!(
+            sig(&pts),
+            vec![(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)]
+        );
+        // Collinear 0, 1, 3: |03| = 3 = r_0 + r_3 = 1 + 2, a tie, kept.
+        assert_eq!(
+            sig(&[[0.0, 0.0], [3.0, 0.0], [1.0, 0.0]]),
+            vec![(0, 1), (0, 2), (1, 2)]
+        );
+        // (Collinear, the middle point is the nearest neighbour of both
+        // ends, so |03| = r_0 + r_3 always.) Off the line: two separate pairs.
+        assert_eq!(
+            sig(&[[0.0, 0.0], [3.0, 0.0], [1.0, 0.0], [3.0, 0.5]]),
+            vec![(0, 2), (1, 3)]
+        );
+        assert!(sig(&[[1.0, 1.0], [1.0, 1.0]]).is_empty());
+        assert!(sig(&[]).is_empty());
+    }
+
+    #[test]
+    fn compare_sqrt_sum_cases() {
+        let c = |x: i64, y: i64, z: i64| {
+            compare_sqrt_sum(&BigInt::from(x), &BigInt::from(y), &BigInt::from(z))
+        };
+        assert_eq!(c(64, 25, 9), Ordering::Equal);
+        assert_eq!(c(65, 25, 9), Ordering::Greater);
+        assert_eq!(c(63, 25, 9), Ordering::Less);
+        assert_eq!(c(25, 25, 0), Ordering::Equal);
+        assert_eq!(c(25, 25, 1), Ordering::Less);
+        assert_eq!(c(4, 9, 0), Ordering::Less);
+        assert_eq!(c(0, 0, 0), Ordering::Equal);
+        assert_eq!(c(2, 1, 1), Ordering::Less);
+        assert_eq!(c(5, 1, 1), Ordering::Greater);
     }
 
     #[test]

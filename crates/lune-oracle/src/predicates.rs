@@ -292,6 +292,57 @@ pub fn compare_circumradius(
     }
 }
 
+/// The sign of `√c - (√a + √b)` for non-negative `a`, `b`, `c`, by isolating
+/// `√a` (a different case split from `lune-predicates`, which isolates
+/// `D = c - a - b`): if `c ≤ a`, then `√c - √a ≤ 0 ≤ √b` and the sign is
+/// `Equal` iff `c == a` and `b == 0`, else `Less`; if `c > a`, both
+/// `√c - √a` and `√b` are non-negative, so the sign is that of
+/// `(√c - √a)² - b = s - 2√(ac)` with `s = c + a - b`: `Less` if `s < 0`,
+/// else the sign of `s² - 4ac`.
+pub fn compare_sqrt_sum<T>(c: &T, a: &T, b: &T) -> Ordering
+where
+    T: Clone
+        + Ord
+        + Zero
+        + core::ops::Add<Output = T>
+        + core::ops::Sub<Output = T>
+        + core::ops::Mul<Output = T>,
+{
+    assert!(*a >= T::zero() && *b >= T::zero() && *c >= T::zero());
+    match c.cmp(a) {
+        Ordering::Less => Ordering::Less,
+        Ordering::Equal => {
+            if b.is_zero() {
+                Ordering::Equal
+            } else {
+                Ordering::Less
+            }
+        }
+        Ordering::Greater => {
+            let s = c.clone() + a.clone() - b.clone();
+            if s < T::zero() {
+                return Ordering::Less;
+            }
+            let four_ac = (a.clone() + a.clone() + a.clone() + a.clone()) * c.clone();
+            (s.clone() * s).cmp(&four_ac)
+        }
+    }
+}
+
+/// Sign of `|p - q| - (|a - b| + |c - d|)`, by [`compare_sqrt_sum`] on the
+/// exact squared lengths.
+pub fn compare_distance_sum(
+    p: [f64; 2],
+    q: [f64; 2],
+    a: [f64; 2],
+    b: [f64; 2],
+    c: [f64; 2],
+    d: [f64; 2],
+) -> Ordering {
+    let l = |u: [f64; 2], v: [f64; 2]| dist2_q(&point_q(u), &point_q(v));
+    compare_sqrt_sum(&l(p, q), &l(a, b), &l(c, d))
+}
+
 /// Sign of `|x - c|² - r²`.
 pub fn compare_distance_to(c: [f64; 2], r: f64, x: [f64; 2]) -> Ordering {
     let r = to_rational(r);

@@ -53,6 +53,17 @@ pub(crate) const BETA_CIRCLE_ERRBOUND: f64 = bound(13);
 /// exact, times `|pq|²` 9+4+1 = 14. `(14 + 448ε)ε`.
 pub(crate) const CIRCUMRADIUS_ERRBOUND: f64 = bound(14);
 
+/// The sign of `D = (C - A) - B` in [`crate::compare_distance_sum`] (three
+/// squared lengths of depth 4: `C - A` depth 5, `D` depth 5 for the lemma).
+/// One depth more than needed, `(6 + 96ε)ε`: the extra `ε·P̂` covers the
+/// absolute underflow errors of the rescaled evaluation (`docs/predicates.md`).
+pub(crate) const DISTANCE_SUM_D_ERRBOUND: f64 = bound(6);
+
+/// The sign of `D·D - 4·(A·B)` in [`crate::compare_distance_sum`]: `D` is a
+/// node of depth 6, `D·D` 6+6+1 = 13, `A·B` 9. One depth more than needed,
+/// `(14 + 448ε)ε`, for the same reason as [`DISTANCE_SUM_D_ERRBOUND`].
+pub(crate) const DISTANCE_SUM_ERRBOUND: f64 = bound(14);
+
 /// Shewchuk's `ccwerrboundA = (3 + 16ε)ε` for `orient2d`, times
 /// `|detleft| + |detright|` (DCG 18(3), 1997, §4.3; `predicates.c`). Our
 /// own filter in front of the error-free stage; `robust` (the fallback)
@@ -114,6 +125,8 @@ mod tests {
             (5, BETA_LUNE_ERRBOUND),
             (13, BETA_CIRCLE_ERRBOUND),
             (14, CIRCUMRADIUS_ERRBOUND),
+            (6, DISTANCE_SUM_D_ERRBOUND),
+            (14, DISTANCE_SUM_ERRBOUND),
         ] {
             assert!(
                 to_rational(c) >= required(k),

@@ -392,6 +392,87 @@ fn sqrt_radius() -> impl Strategy<Value = (Vec<P>, f64)> {
     })
 }
 
+/// `|pq| = |ab| + |cd|` exactly: lattice vectors of length 65 times `k₁ + k₂`,
+/// `k₁` and `k₂` from three origins, then perturbed (`p`, `b` and `d` by
+/// ulps). The frame's scale spans the degree-2 domain; the predicate is
+/// exact everywhere, [`extreme_points`] goes further.
+fn distance_sum_ties() -> impl Strategy<Value = Vec<P>> {
+    (
+        (frame(2), lattice(), lattice(), lattice()),
+        (1i64..4, 1i64..4),
+        ((-50i64..50, -50i64..50), (-50i64..50, -50i64..50)),
+        (kick(), kick(), kick()),
+    )
+        .prop_map(|((f, u, v, w), (k1, k2), (o1, o2), (kp, kb, kd))| {
+            let tip = |o: (i64, i64), d: (i64, i64), k: i64| (o.0 + k * d.0, o.1 + k * d.1);
+            let (z, still) = ((0, 0), (0, 0));
+            vec![
+                f.at(z, kp),
+                f.at(tip(z, u, k1 + k2), still),
+                f.at(o1, still),
+                f.at(tip(o1, v, k1), kb),
+                f.at(o2, still),
+                f.at(tip(o2, w, k2), kd),
+            ]
+        })
+}
+
+/// Six points anywhere in the `f64` range: random significands times
+/// `2^(base + k)` with `base` from the subnormals (`-1074`) to `2^920`
+/// (coordinates up to about `10^296`), or raw finite bit patterns (every
+/// scale at once).
+fn extreme_points() -> impl Strategy<Value = Vec<P>> {
+    let coord = |base: i32| {
+        (any::<i64>(), 0u32..63, 0i32..40)
+            .prop_map(move |(m, sh, k)| (m >> sh) as f64 * pow2(base + k))
+    };
+    let scaled = (-1074i32..=920).prop_flat_map(move |base| {
+        prop::collection::vec((coord(base), coord(base)).prop_map(|(x, y)| [x, y]), 6)
+    });
+    let finite = any::<f64>().prop_filter("finite", |x| x.is_finite());
+    let raw = prop::collection::vec((finite.clone(), finite).prop_map(|(x, y)| [x, y]), 6);
+    prop_oneof![scaled, raw]
+}
+
+/// The exact ties of [`distance_sum_ties`] (no offset) at the ends of the
+/// range: small integers times `2^e`, `e` among the subnormals or near
+/// `2^1010`, moved by up to two ulps.
+fn distance_sum_extreme_ties() -> impl Strategy<Value = Vec<P>> {
+    (
+        (
+            prop_oneof![-1074i32..-1000, 900i32..=1010],
+            lattice(),
+            lattice(),
+            lattice(),
+        ),
+        (1i64..4, 1i64..4),
+        (kick(), kick()),
+    )
+        .prop_map(|((e, u, v, w), (k1, k2), (kb, kd))| {
+            let s = pow2(e);
+            let pt = |x: i64, y: i64, (kx, ky): (i32, i32)| {
+                let m = |c: i64, k: i32| {
+                    let v = c as f64 * s;
+                    if v == 0.0 {
+                        v
+                    } else {
+                        ulps(v, k)
+                    }
+                };
+                [m(x, kx), m(y, ky)]
+            };
+            let z = (0, 0);
+            vec![
+                pt(0, 0, z),
+                pt((k1 + k2) * u.0, (k1 + k2) * u.1, z),
+                pt(7, -3, z),
+                pt(7 + k1 * v.0, -3 + k1 * v.1, kb),
+                pt(-5, 11, z),
+                pt(-5 + k2 * w.0, 11 + k2 * w.1, kd),
+            ]
+        })
+}
+
 fn beta_values() -> impl Strategy<Value = f64> {
     prop_oneof![
         Just(1.0),
@@ -529,6 +610,30 @@ proptest! {
             check_stages(stages::circumradius_filter(a, b, c, p, q), stages::circumradius_exact(a, b, c, p, q), want)?;
             check_error_free(stages::circumradius_error_free(a, b, c, p, q), want)?;
         }
+    }
+
+    #[test]
+    fn compare_distance_sum_matches_oracle(
+        v in prop_oneof![generic(6, 2), distance_sum_ties(), extreme_points(), distance_sum_extreme_ties()]
+    ) {
+        let w: Vec<Point> = v.iter().map(|&p| pt(p)).collect();
+        let want = oracle::compare_distance_sum(v[0], v[1], v[2], v[3], v[4], v[5]);
+        prop_assert_eq!(lp::compare_distance_sum(w[0], w[1], w[2], w[3], w[4], w[5]), want);
+        check_stages(
+            stages::distance_sum_filter(w[0], w[1], w[2], w[3], w[4], w[5]),
+            stages::distance_sum_exact(w[0], w[1], w[2], w[3], w[4], w[5]),
+            want,
+        )?;
+        // The segments' order and orientation do not matter.
+        prop_assert_eq!(lp::compare_distance_sum(w[1], w[0], w[5], w[4], w[2], w[3]), want);
+    }
+
+    /// The sphere-of-influence test itself: `a = p`, `c = q`.
+    #[test]
+    fn compare_distance_sum_sig_shape_matches_oracle(v in prop_oneof![generic(4, 2), extreme_points()]) {
+        let w: Vec<Point> = v.iter().map(|&p| pt(p)).collect();
+        let want = oracle::compare_distance_sum(v[0], v[1], v[0], v[2], v[1], v[3]);
+        prop_assert_eq!(lp::compare_distance_sum(w[0], w[1], w[0], w[2], w[1], w[3]), want);
     }
 
     #[test]
