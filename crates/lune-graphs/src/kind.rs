@@ -30,11 +30,13 @@ pub enum GraphKind {
     NnCrust,
     /// `conservative-crust`: Dey–Mehlhorn–Ramos (lune's reading).
     ConservativeCrust,
+    /// `sig`: sphere-of-influence graph (Toussaint), closed disks.
+    Sig,
 }
 
 impl GraphKind {
     /// Every kind without a parameter, in the contract's order.
-    pub const SIMPLE: [GraphKind; 9] = [
+    pub const SIMPLE: [GraphKind; 10] = [
         GraphKind::Delaunay,
         GraphKind::Gabriel,
         GraphKind::Rng,
@@ -44,6 +46,7 @@ impl GraphKind {
         GraphKind::Crust,
         GraphKind::NnCrust,
         GraphKind::ConservativeCrust,
+        GraphKind::Sig,
     ];
 }
 
@@ -61,6 +64,7 @@ impl fmt::Display for GraphKind {
             GraphKind::Crust => f.write_str("crust"),
             GraphKind::NnCrust => f.write_str("nn-crust"),
             GraphKind::ConservativeCrust => f.write_str("conservative-crust"),
+            GraphKind::Sig => f.write_str("sig"),
         }
     }
 }
@@ -82,7 +86,7 @@ impl FromStr for GraphKind {
 
     /// Parse a contract name: `delaunay | gabriel | rng | beta=B |
     /// beta-circle=B | nng | emst | urquhart | crust | nn-crust |
-    /// conservative-crust`. `B` must be a number `>= 1` (NaN, infinity and
+    /// conservative-crust | sig`. `B` must be a number `>= 1` (NaN, infinity and
     /// values below 1 are [`GraphError::InvalidBeta`]; a non-number is
     /// [`GraphError::UnknownKind`]).
     fn from_str(s: &str) -> Result<Self, GraphError> {
@@ -102,6 +106,7 @@ impl FromStr for GraphKind {
             "crust" => GraphKind::Crust,
             "nn-crust" => GraphKind::NnCrust,
             "conservative-crust" => GraphKind::ConservativeCrust,
+            "sig" => GraphKind::Sig,
             _ => return Err(GraphError::UnknownKind(s.to_string())),
         })
     }
@@ -136,6 +141,7 @@ pub fn build(kind: GraphKind, t: &Triangulation) -> Result<Graph, GraphError> {
         GraphKind::Crust => crate::crust(t)?,
         GraphKind::NnCrust => crate::nn_crust(t),
         GraphKind::ConservativeCrust => crate::conservative_crust(t),
+        GraphKind::Sig => crate::sig(t),
     })
 }
 

@@ -78,6 +78,7 @@ mod proximity;
 mod rng;
 mod scan;
 mod search;
+mod sig;
 mod unionfind;
 mod urquhart;
 
@@ -94,6 +95,7 @@ pub use nn_crust::nn_crust;
 pub use nng::nng;
 pub use proximity::{proximity_graphs, ProximityGraphs};
 pub use rng::rng;
+pub use sig::sig;
 pub use urquhart::urquhart;
 
 use core::fmt;
@@ -123,7 +125,7 @@ impl fmt::Display for GraphError {
             GraphError::UnknownKind(s) => write!(
                 f,
                 "unknown graph kind `{s}` (expected delaunay, gabriel, rng, beta=B, beta-circle=B, \
-                 nng, emst, urquhart, crust, nn-crust or conservative-crust)"
+                 nng, emst, urquhart, crust, nn-crust, conservative-crust or sig)"
             ),
             GraphError::InvalidBeta(b) => write!(f, "beta must be a number in [1, 2^64], got {b}"),
             GraphError::VoronoiVertexOutOfDomain { triangle } => write!(

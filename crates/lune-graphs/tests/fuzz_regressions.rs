@@ -41,6 +41,7 @@ fn check_graphs(a: &[[f64; 2]], beta_lune: f64, beta_circle: f64) {
         "beta-circle"
     );
     assert_eq!(g::nng(&t).edges(), o::nng(a).as_slice(), "nng");
+    assert_eq!(g::sig(&t).edges(), o::sig(a).as_slice(), "sig");
     let emst = g::emst(&t);
     assert!(o::is_spanning_tree(a, emst.edges()), "emst spans");
     assert_eq!(

@@ -1,6 +1,7 @@
 //! Every graph against its brute-force definition in exact arithmetic
 //! (`lune_oracle::graphs`), on random, grid-snapped, cocircular, collinear,
-//! clustered and duplicate-laden inputs, plus the hierarchy certificate.
+//! clustered and duplicate-laden inputs, plus the hierarchy certificate and
+//! NNG ⊆ SIG.
 //!
 //! Case counts follow `PROPTEST_CASES` (default 256 per family). Long mode:
 //! `PROPTEST_CASES=100000 cargo test -p lune-graphs --release --test oracle`.
@@ -61,7 +62,14 @@ fn check_all(points: &[Point]) -> Result<(), String> {
             o::beta_circle(&a, beta),
         )?;
     }
-    same("nng", &g::nng(&t), o::nng(&a))?;
+    let nng = g::nng(&t);
+    same("nng", &nng, o::nng(&a))?;
+    let sig = g::sig(&t);
+    same("sig", &sig, o::sig(&a))?;
+    // NNG ⊆ SIG (a theorem: |pq| = r_p ≤ r_p + r_q for a nearest neighbour q of p).
+    if !nng.is_subgraph_of(&sig) {
+        return Err(format!("nng is not in sig: {:?} of {a:?}", nng.edges()));
+    }
     let emst = g::emst(&t);
     if !o::is_spanning_tree(&a, emst.edges()) {
         return Err(format!(
@@ -245,7 +253,15 @@ fn with_duplicates() -> impl Strategy<Value = Vec<Point>> {
         })
 }
 
+/// Sets of 1 to 3 points, with duplicates and ties (SIG and the rest).
+fn tiny() -> impl Strategy<Value = Vec<Point>> {
+    prop::collection::vec((-2i32..3, -2i32..3), 1..4)
+        .prop_map(|v| pts(v.into_iter().map(|(x, y)| (x as f64, y as f64)).collect()))
+}
+
 proptest! {
+    #[test]
+    fn one_to_three_points_match_oracles(p in tiny()) { check_all(&p).map_err(TestCaseError::fail)?; }
     #[test]
     fn random_points_match_oracles(p in random()) { check_all(&p).map_err(TestCaseError::fail)?; }
     #[test]
@@ -280,6 +296,7 @@ fn larger_fixed_inputs_match_oracles() {
         assert_eq!(g::gabriel(&t).edges(), o::gabriel(&a).as_slice());
         assert_eq!(g::rng(&t).edges(), o::rng(&a).as_slice());
         assert_eq!(g::nng(&t).edges(), o::nng(&a).as_slice());
+        assert_eq!(g::sig(&t).edges(), o::sig(&a).as_slice());
         assert_eq!(
             g::beta_skeleton(&t, 1.0).unwrap().edges(),
             o::beta_lune(&a, 1.0).as_slice()

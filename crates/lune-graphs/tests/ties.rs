@@ -151,9 +151,14 @@ fn degenerate_catalogue() {
         let t = tri(&pts);
         for kind in GraphKind::SIMPLE {
             let gr = g::build(kind, &t).unwrap();
-            assert!(gr.len() <= edges, "{kind} on {pts:?}");
+            // The SIG is no Delaunay subgraph: (0,0), (3,0), (1,0) has the
+            // tie |(0,0)(3,0)| = 1 + 2, a third edge.
+            if kind != GraphKind::Sig {
+                assert!(gr.len() <= edges, "{kind} on {pts:?}");
+            }
             assert_eq!(gr.num_points(), pts.len());
         }
+        assert!(g::nng(&t).is_subgraph_of(&g::sig(&t)));
         assert_eq!(g::delaunay(&t).len(), edges);
         assert!(g::hierarchy(&t).unwrap().is_valid());
     }
@@ -245,4 +250,27 @@ fn graph_stats_on_a_square() {
         g::nng(&tri(&[(0., 0.), (1., 0.), (10., 0.), (11., 0.)])).components(),
         2
     );
+}
+
+#[test]
+fn sig_touching_disks_on_square_and_grid() {
+    // Square: r = 1 everywhere; the diagonals (√2 ≤ 2) are edges too.
+    assert_eq!(g::sig(&tri(&SQUARE)).len(), 6);
+    // 3×3 unit grid: r = 1 everywhere; |pq| = 2 two steps along a row or a
+    // column touches (closed: an edge), √5 and √8 do not.
+    let grid: Vec<(f64, f64)> = (0..9).map(|i| ((i % 3) as f64, (i / 3) as f64)).collect();
+    let t = tri(&grid);
+    let sig = g::sig(&t);
+    let d2 = |(i, j): (u32, u32)| {
+        let (a, b) = (grid[i as usize], grid[j as usize]);
+        (a.0 - b.0).powi(2) + (a.1 - b.1).powi(2)
+    };
+    assert!(
+        sig.edges().iter().all(|&e| d2(e) <= 4.0),
+        "{:?}",
+        sig.edges()
+    );
+    // 12 unit sides, 8 diagonals of the unit cells, 6 touching pairs 2 apart.
+    assert_eq!(sig.len(), 12 + 8 + 6);
+    assert!(g::nng(&t).is_subgraph_of(&sig));
 }
