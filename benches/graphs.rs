@@ -38,7 +38,7 @@ fn sizes() -> Vec<usize> {
 type Build = fn(&Triangulation) -> lune_graphs::Graph;
 
 fn graphs(c: &mut Criterion) {
-    let kinds: [(&str, Build); 10] = [
+    let kinds: [(&str, Build); 11] = [
         ("delaunay", lune_graphs::delaunay),
         ("gabriel", lune_graphs::gabriel),
         ("rng", lune_graphs::rng),
@@ -47,6 +47,7 @@ fn graphs(c: &mut Criterion) {
         ("urquhart", lune_graphs::urquhart),
         ("nn_crust", lune_graphs::nn_crust),
         ("conservative_crust", lune_graphs::conservative_crust),
+        ("sig", lune_graphs::sig),
         ("proximity_graphs", |t| lune_graphs::proximity_graphs(t).rng),
         ("gabriel+rng+emst+nng", |t| {
             let _ = black_box(lune_graphs::gabriel(t));

@@ -5,8 +5,9 @@
 //!
 //! # Property
 //! Delaunay edges between the oracle's strong and weak bounds; Gabriel, RNG,
-//! lune- and circle-based β-skeletons, NNG, Urquhart, NN-crust and the
-//! conservative crust equal to their oracles edge for edge; the EMST a
+//! lune- and circle-based β-skeletons, NNG, the sphere-of-influence graph,
+//! Urquhart, NN-crust and the conservative crust equal to their oracles edge
+//! for edge; NNG ⊆ SIG; the EMST a
 //! spanning tree with the oracle's multiset of squared lengths; the crust
 //! (at most [`CRUST_ORACLE_MAX`] points) between its bounds; the hierarchy
 //! certificate valid. Out-of-domain sets are the `triangulate` target's
@@ -130,7 +131,13 @@ pub fn check(case: &GraphsCase) -> Result<(), String> {
         &bc,
         o::beta_circle(a, case.beta_circle),
     )?;
-    same("nng", &g::nng(&t), o::nng(a))?;
+    let nng = g::nng(&t);
+    same("nng", &nng, o::nng(a))?;
+    let sig = g::sig(&t);
+    same("sig", &sig, o::sig(a))?;
+    if !nng.is_subgraph_of(&sig) {
+        return Err(format!("nng is not in sig: {:?}", nng.edges()));
+    }
     let emst = g::emst(&t);
     if !o::is_spanning_tree(a, emst.edges()) {
         return Err(format!("emst is not a spanning tree: {:?}", emst.edges()));
