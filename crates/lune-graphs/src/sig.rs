@@ -60,7 +60,7 @@ use lune_predicates::{compare_distance, compare_distance_sum, compare_lengths, P
 ///
 /// # Exactness
 /// Exact: [`compare_distance`], [`compare_lengths`] and
-/// [`compare_distance_sum`] (degree 8, exact for every finite input).
+/// [`compare_distance_sum`] (exact for every finite input).
 ///
 /// # Degenerate input
 /// Duplicates merged; 0 or 1 distinct points: no edge; collinear points: the

@@ -131,20 +131,20 @@ fn distance_sum_after_filter(
 /// the last squaring are non-negative), with equality on both sides of each
 /// step. So the answer is `Less` when `D < 0`, else the sign of
 /// `D² - 4AB = A² + B² + C² - 2AB - 2BC - 2CA` (minus 16 times the squared
-/// area of a triangle with sides `√A, √B, √C`, Heron): degree 2 and then
-/// **degree 8** in the coordinates.
+/// area of a triangle with sides `√A, √B, √C`, Heron): degree 2, then
+/// degree 4 in the coordinates (`A`, `B`, `C` are each of degree 2).
 ///
 /// # Exactness
-/// Exact for **all finite `f64` input**, with no domain condition. Degree 8
-/// is beyond the expansion domain of [`crate::domain`] (which stops at
-/// [`crate::MAX_DEGREE`] = 6), so the exact stage does not use expansions:
-/// a floating-point filter (bounds `(6 + 96ε)ε` on `D` and `(14 + 448ε)ε`
-/// on `D² - 4AB` times their permanents, on differences rescaled by a power
-/// of two into a window where nothing overflows and every underflow is
+/// Exact for **all finite `f64` input**, with no domain condition (unlike
+/// the expansion predicates, which are exact inside [`crate::domain`]): a
+/// floating-point filter (bounds `(6 + 96ε)ε` on `D` and `(14 + 448ε)ε` on
+/// `D² - 4AB` times their permanents, on differences rescaled by a power of
+/// two into a window where nothing overflows and every underflow is
 /// negligible; derivation in `docs/predicates.md`) answers unless the two
 /// sides are within about 15 ulps; then exact integer arithmetic on the
-/// coordinates shifted to their common lowest exponent (at most 2098 bits
-/// each, 17,000 for the polynomial), which cannot overflow or underflow.
+/// coordinates shifted to their common lowest exponent ([`crate::dyadic`]:
+/// at most 2098 bits each, about 8,400 for the polynomial), which cannot
+/// overflow or underflow.
 ///
 /// # Degenerate cases
 /// Zero-length segments have length 0: with `a == b` and `c == d` the answer

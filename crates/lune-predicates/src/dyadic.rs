@@ -1,6 +1,7 @@
-//! Exact signed integers for the last stage of the degree-8 predicate
-//! ([`crate::compare_distance_sum`]), whose polynomial leaves the expansion
-//! domain of [`crate::domain`].
+//! Exact signed integers for the last stage of
+//! [`crate::compare_distance_sum`], which is exact for every finite input,
+//! with no domain condition (the expansion predicates need the inputs inside
+//! [`crate::domain`]).
 //!
 //! Every finite `f64` is a dyadic value `±m · 2^e` (`m < 2^53`,
 //! `-1074 ≤ e ≤ 971`). Shifting a set of such values to their common lowest
@@ -8,7 +9,7 @@
 //! a polynomial with integer coefficients that is homogeneous of degree `d`
 //! gets multiplied by `2^(-d·e₀) > 0`: its sign is that of the same
 //! polynomial on the integers. The integers here have at most
-//! `53 + 971 + 1074 = 2098` bits, their degree-8 products about 17,000:
+//! `53 + 971 + 1074 = 2098` bits, their degree-4 products about 8,400:
 //! sign-magnitude with little-endian `u64` limbs, schoolbook
 //! multiplication, nothing can overflow or underflow.
 //!

@@ -22,14 +22,14 @@
 //! | [`beta_lune_side`] | lune-based β-region | 2 (+β) |
 //! | [`beta_circle_side`] | circle-based β-region | 4 (+β²) |
 //! | [`compare_circumradius`] | circumradius of `abc` against `\|pq\|` | 6 |
-//! | [`compare_distance_sum`] | `\|pq\|` against `\|ab\| + \|cd\|` (SIG) | 8 |
+//! | [`compare_distance_sum`] | `\|pq\|` against `\|ab\| + \|cd\|` (SIG) | 4 |
 //!
 //! Exactness holds for all finite `f64` input inside the *domain* of the
 //! predicate (no overflow, no harmful underflow of any intermediate); see
 //! [`domain`] for the range and for the exact power-of-two rescaling that
 //! brings a point set into it ([`domain::MAX_DEGREE`] covers every predicate
 //! but [`compare_distance_sum`], which is exact for all finite input: its
-//! degree-8 last stage is exact integer arithmetic, not expansions).
+//! last stage is exact integer arithmetic on dyadic values, not expansions).
 //! Between the filter and the exact stage, every predicate runs the
 //! *error-free stage* of [`errorfree`]: a proof, in a few integer operations
 //! on exponents, that the `f64` evaluation made no rounding error at all,

@@ -31,12 +31,12 @@
 //! | `beta_lune_*(p, q, r, β)` | `\|r-p\|² - β (r-p)·(q-p)` | 2 (+β) | `(5 + 70ε)ε` | — |
 //! | `beta_circle_*(p, q, r, β)` | `β²D² - (β-1)(β+1)\|p-r\|²\|q-r\|²` | 4 (+β²) | `(13 + 390ε)ε` | — |
 //! | `circumradius_*(a, b, c, p, q)` | `\|ab\|²\|bc\|²\|ca\|² - 4O²\|pq\|²` | 6 | `(14 + 448ε)ε` | — |
-//! | `distance_sum_*(p, q, a, b, c, d)` | `D = C - A - B`, then `D² - 4AB` | 2, 8 | `(6 + 96ε)ε`, `(14 + 448ε)ε` | — |
+//! | `distance_sum_*(p, q, a, b, c, d)` | `D = C - A - B`, then `D² - 4AB` | 2, 4 | `(6 + 96ε)ε`, `(14 + 448ε)ε` | — |
 //!
 //! `distance_sum_*` has two stages only: the filter (sound for every finite
 //! input, it rescales by a power of two itself) and `distance_sum_exact`,
-//! exact integer arithmetic on dyadic values (no expansion domain applies to
-//! degree 8).
+//! exact integer arithmetic on dyadic values, so that the predicate is exact
+//! for every finite input, not only inside [`crate::domain`].
 
 pub use crate::basic::{
     in_circle_error_free, in_circle_filter, in_circle_integer_stage as in_circle_integer,
