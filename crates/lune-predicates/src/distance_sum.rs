@@ -140,11 +140,12 @@ fn distance_sum_after_filter(
 /// floating-point filter (bounds `(6 + 96ε)ε` on `D` and `(14 + 448ε)ε` on
 /// `D² - 4AB` times their permanents, on differences rescaled by a power of
 /// two into a window where nothing overflows and every underflow is
-/// negligible; derivation in `docs/predicates.md`) answers unless the two
-/// sides are within about 15 ulps; then exact integer arithmetic on the
-/// coordinates shifted to their common lowest exponent ([`crate::dyadic`]:
-/// at most 2098 bits each, about 8,400 for the polynomial), which cannot
-/// overflow or underflow.
+/// negligible; derivation in `docs/predicates.md`) answers except on
+/// near-ties, where neither `D < 0` nor the sign of `D² - 4AB` (with
+/// `D > 0` certified for `Greater`) clears its bound; then exact integer
+/// arithmetic on the coordinates shifted to their common lowest exponent
+/// ([`crate::dyadic`]: at most 2098 bits each, about 8,400 for the
+/// polynomial), which cannot overflow or underflow.
 ///
 /// # Degenerate cases
 /// Zero-length segments have length 0: with `a == b` and `c == d` the answer
