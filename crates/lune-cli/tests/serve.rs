@@ -571,7 +571,8 @@ fn every_layer_equals_its_library_call() {
         let tri = lune_delaunay::triangulate(&points, lune_delaunay::Algorithm::default())
             .expect("triangulate");
         for kind in kinds {
-            let g = lune_graphs::build(kind.parse().expect("kind"), &tri).expect("graph");
+            let spec: lune_methods::Spec = kind.parse().expect("kind");
+            let g = spec.run(&tri).expect("graph").graph;
             let want: Vec<_> = g
                 .edges()
                 .iter()

@@ -16,12 +16,17 @@
 //!        ├── nng             edge scan, all ties
 //!        ├── emst            Kruskal on Urquhart candidates, exact length order
 //!        ├── urquhart        strictly longest edge of each triangle removed
+//!        ├── sig             sphere of influence: nearest neighbours, then a
+//!        │                   complete search of the closed disk B(p, 2 r_p)
 //!        ├── crust           second triangulation with the Voronoi vertices
 //!        ├── nn_crust        NN + half-neighbour edges
 //!        ├── conservative_crust   Gabriel minus edges whose disk holds a Voronoi vertex
 //!        ├── proximity       NNG, EMST, RNG, Gabriel in one scan
 //!        └── hierarchy       NNG ⊆ EMST ⊆ RNG ⊆ Gabriel ⊆ Delaunay, checked
 //! ```
+//!
+//! The method table that names these graphs for the front ends is
+//! `lune-methods`; this crate has no list of names.
 //!
 //! Every graph is a [`Graph`]: sorted `(i < j)` edges over INPUT indices;
 //! duplicate points (IEEE-equal coordinates) are merged into their first
@@ -73,7 +78,6 @@ mod engine;
 mod gabriel;
 mod graph;
 mod hierarchy;
-mod kind;
 mod nn_crust;
 mod nng;
 mod proximity;
@@ -90,7 +94,6 @@ pub use emst::emst;
 pub use gabriel::gabriel;
 pub use graph::{Adjacency, EdgeError, Graph, GraphStats};
 pub use hierarchy::{hierarchy, Certificate, Inclusion};
-pub use kind::{build, GraphKind};
 pub use nn_crust::nn_crust;
 pub use nng::nng;
 pub use proximity::{proximity_graphs, ProximityGraphs};
@@ -105,8 +108,6 @@ use core::fmt;
 #[derive(Clone, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum GraphError {
-    /// Not a graph kind of the contract (the text given).
-    UnknownKind(String),
     /// A beta below 1, NaN, infinite or above `MAX_BETA = 2^64`.
     InvalidBeta(f64),
     /// A Voronoi vertex (the circumcentre of triangle `triangle`, an inexact
@@ -123,11 +124,6 @@ pub enum GraphError {
 impl fmt::Display for GraphError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            GraphError::UnknownKind(s) => write!(
-                f,
-                "unknown graph kind `{s}` (expected delaunay, gabriel, rng, beta=B, beta-circle=B, \
-                 nng, emst, urquhart, crust, nn-crust, conservative-crust or sig)"
-            ),
             GraphError::InvalidBeta(b) => write!(f, "beta must be a number in [1, 2^64], got {b}"),
             GraphError::VoronoiVertexOutOfDomain { triangle } => write!(
                 f,

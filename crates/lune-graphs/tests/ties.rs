@@ -1,7 +1,8 @@
 //! Hand-made cases, one per tie convention, and the degenerate catalogue.
 
 use lune_delaunay::{triangulate, Algorithm, Point, Triangulation};
-use lune_graphs::{self as g, GraphKind};
+use lune_graphs::{self as g, Graph};
+use lune_methods::{Family, Spec};
 
 fn tri(p: &[(f64, f64)]) -> Triangulation {
     let pts: Vec<Point> = p.iter().map(|&(x, y)| Point::new(x, y)).collect();
@@ -138,6 +139,19 @@ fn beta_two_is_the_rng_and_beta_grows_monotone() {
     }
 }
 
+/// Every graph of lune-graphs without a parameter, from the method table.
+fn simple() -> Vec<Spec> {
+    lune_methods::methods()
+        .iter()
+        .filter(|m| m.family == Family::Graph && m.params.is_empty())
+        .map(|m| Spec::named(m.name).unwrap())
+        .collect()
+}
+
+fn build(spec: Spec, t: &lune_delaunay::Triangulation) -> Graph {
+    spec.run(t).unwrap().graph
+}
+
 #[test]
 fn degenerate_catalogue() {
     for (pts, edges) in [
@@ -149,11 +163,11 @@ fn degenerate_catalogue() {
         (vec![(0., 0.), (1., 0.), (0., 1.)], 3),
     ] {
         let t = tri(&pts);
-        for kind in GraphKind::SIMPLE {
-            let gr = g::build(kind, &t).unwrap();
+        for kind in simple() {
+            let gr = build(kind, &t);
             // The SIG is no Delaunay subgraph: (0,0), (3,0), (1,0) has the
             // tie |(0,0)(3,0)| = 1 + 2, a third edge.
-            if kind != GraphKind::Sig {
+            if kind.method().name != "sig" {
                 assert!(gr.len() <= edges, "{kind} on {pts:?}");
             }
             assert_eq!(gr.num_points(), pts.len());
@@ -168,14 +182,9 @@ fn degenerate_catalogue() {
 fn collinear_points_every_graph_is_the_path() {
     let t = tri(&[(0., 0.), (3., 3.), (1., 1.), (2., 2.), (5., 5.)]);
     let path = [(0, 2), (1, 3), (1, 4), (2, 3)];
-    for kind in [
-        GraphKind::Delaunay,
-        GraphKind::Gabriel,
-        GraphKind::Rng,
-        GraphKind::Emst,
-        GraphKind::Urquhart,
-    ] {
-        assert_eq!(g::build(kind, &t).unwrap().edges(), &path, "{kind}");
+    for kind in ["delaunay", "gabriel", "rng", "emst", "urquhart"] {
+        let spec = Spec::named(kind).unwrap();
+        assert_eq!(build(spec, &t).edges(), &path, "{kind}");
     }
     // NNG: 4 is the only point whose NN (1) is at distance 2√2; all others tie or not.
     assert!(g::nng(&t).is_subgraph_of(&g::delaunay(&t)));
@@ -184,8 +193,8 @@ fn collinear_points_every_graph_is_the_path() {
 #[test]
 fn duplicates_are_in_no_edge_and_not_counted() {
     let t = tri(&[(0., 0.), (1., 0.), (0., 1.), (-0.0, 0.), (1., 0.)]);
-    for kind in GraphKind::SIMPLE {
-        let gr = g::build(kind, &t).unwrap();
+    for kind in simple() {
+        let gr = build(kind, &t);
         assert!(gr.edges().iter().all(|&(i, j)| i < 3 && j < 3), "{kind}");
         assert_eq!(gr.num_vertices(), 3);
         assert!(!gr.is_vertex(3) && !gr.is_vertex(4));
@@ -199,10 +208,10 @@ fn same_graphs_from_1e_minus_9_to_1e9() {
         .collect();
     let reference: Vec<_> = {
         let t = tri(&base);
-        GraphKind::SIMPLE
-            .iter()
-            .filter(|&&k| k != GraphKind::Crust && k != GraphKind::ConservativeCrust)
-            .map(|&k| g::build(k, &t).unwrap())
+        simple()
+            .into_iter()
+            .filter(|k| !k.method().name.contains("crust") || k.method().name == "nn-crust")
+            .map(|k| build(k, &t))
             .collect()
     };
     for s in [-30, -10, 10, 30] {
@@ -212,10 +221,10 @@ fn same_graphs_from_1e_minus_9_to_1e9() {
             .iter()
             .map(|&(x, y)| (x * f, y * f))
             .collect::<Vec<_>>());
-        let got: Vec<_> = GraphKind::SIMPLE
-            .iter()
-            .filter(|&&k| k != GraphKind::Crust && k != GraphKind::ConservativeCrust)
-            .map(|&k| g::build(k, &t).unwrap())
+        let got: Vec<_> = simple()
+            .into_iter()
+            .filter(|k| !k.method().name.contains("crust") || k.method().name == "nn-crust")
+            .map(|k| build(k, &t))
             .collect();
         assert_eq!(got, reference, "scale 2^{s}");
     }

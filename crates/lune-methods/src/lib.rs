@@ -38,12 +38,12 @@ use lune_predicates::domain::MAX_BETA;
 use lune_predicates::Point;
 use lune_reconstruct::{CrwnParams, DeletedEdge, Filtered, HullPolicy};
 
-/// What kind of result a method is.
+/// Where a method comes from.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Family {
-    /// A neighbourhood graph of the input points.
+    /// A graph of `lune-graphs` over the input points (the crusts included).
     Graph,
-    /// A curve reconstruction.
+    /// A curve reconstruction of `lune-reconstruct` (CR, CRWN, `curve`, `curve-noisy`).
     Reconstruction,
 }
 
@@ -326,9 +326,19 @@ pub static METHODS: &[Method] = &[
         run: |t, _| Ok(Output::graph(lune_graphs::urquhart(t))),
     },
     Method {
+        name: "sig",
+        label: "sig",
+        family: Family::Graph,
+        summary: "sphere-of-influence graph (Toussaint): |pq| <= r_p + r_q, r_p the distance from p \
+                  to its nearest other point (closed: ties kept)",
+        params: &[],
+        new_points: false,
+        run: |t, _| Ok(Output::graph(lune_graphs::sig(t))),
+    },
+    Method {
         name: "crust",
         label: "crust",
-        family: Family::Reconstruction,
+        family: Family::Graph,
         summary: "the crust (Amenta-Bern-Eppstein): Delaunay edges of the points with the Voronoi vertices",
         params: &[],
         new_points: false,
@@ -341,7 +351,7 @@ pub static METHODS: &[Method] = &[
     Method {
         name: "nn-crust",
         label: "nn-crust",
-        family: Family::Reconstruction,
+        family: Family::Graph,
         summary: "the NN-crust (Dey-Kumar): nearest-neighbour and half-neighbour edges",
         params: &[],
         new_points: false,
@@ -350,7 +360,7 @@ pub static METHODS: &[Method] = &[
     Method {
         name: "conservative-crust",
         label: "cons-crust",
-        family: Family::Reconstruction,
+        family: Family::Graph,
         summary: "the conservative crust (Dey-Mehlhorn-Ramos): Gabriel edges whose disk holds no Voronoi vertex",
         params: &[],
         new_points: false,
