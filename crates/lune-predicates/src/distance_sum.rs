@@ -83,7 +83,7 @@ pub fn distance_sum_filter(
 
 /// Exact stage of [`compare_distance_sum`], for every finite input: the
 /// twelve coordinates shifted to their common lowest exponent as exact
-/// integers ([`crate::dyadic`]), then `D < 0`, else the sign of `D² - 4AB`.
+/// integers (the private `dyadic` module), then `D < 0`, else the sign of `D² - 4AB`.
 pub fn distance_sum_exact(p: Point, q: Point, a: Point, b: Point, c: Point, d: Point) -> Ordering {
     let coords = [p.x, p.y, q.x, q.y, a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y];
     let e0 = lowest_exponent(&coords);
@@ -144,7 +144,7 @@ fn distance_sum_after_filter(
 /// near-ties, where neither `D < 0` nor the sign of `D² - 4AB` (with
 /// `D > 0` certified for `Greater`) clears its bound; then exact integer
 /// arithmetic on the coordinates shifted to their common lowest exponent
-/// ([`crate::dyadic`]: at most 2098 bits each, about 8,400 for the
+/// (the private `dyadic` module: at most 2098 bits each, about 8,400 for the
 /// polynomial), which cannot overflow or underflow.
 ///
 /// # Degenerate cases
