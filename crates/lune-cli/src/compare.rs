@@ -218,11 +218,7 @@ pub fn panel_svg(c: &Comparison, panel: &Panel, caption: bool) -> String {
             },
         );
     }
-    fig.edges(
-        pts,
-        panel.edges.iter().map(|&(i, j)| (i as usize, j as usize)),
-        &Style::EDGES,
-    );
+    fig.edges(pts, panel.edges.iter().copied(), &Style::EDGES);
     fig.points(pts, &Style::POINTS);
     if caption {
         fig.caption(&format!("{}: {} edges", panel.kind, panel.edges.len()));

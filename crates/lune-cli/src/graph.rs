@@ -188,11 +188,7 @@ pub fn compute(spec: &Spec, tri: &Triangulated) -> Result<Output, CliError> {
 /// The SVG picture of a graph.
 pub fn graph_svg(kind: &Spec, points: &[Point], edges: &[(u32, u32)]) -> String {
     let mut fig = Figure::fit(points);
-    fig.edges(
-        points,
-        edges.iter().map(|&(i, j)| (i as usize, j as usize)),
-        &Style::EDGES,
-    );
+    fig.edges(points, edges.iter().copied(), &Style::EDGES);
     fig.points(points, &Style::POINTS);
     fig.caption(&format!(
         "{kind}: {} points, {} edges",

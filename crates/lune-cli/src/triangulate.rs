@@ -135,11 +135,7 @@ pub fn triangulation_svg(
             fig.polygons(&cells, &Style::CELLS);
         }
     }
-    fig.edges(
-        points,
-        edges.iter().map(|&[i, j]| (i as usize, j as usize)),
-        &Style::EDGES,
-    );
+    fig.edges(points, edges.iter().map(|&[i, j]| (i, j)), &Style::EDGES);
     fig.points(points, &Style::POINTS);
     fig.caption(&format!(
         "Delaunay triangulation: {} points, {} triangles, {} edges",

@@ -229,11 +229,11 @@ impl Figure {
     /// Draws the segments `points[i] points[j]` for each `(i, j)`; out-of-range indices are skipped.
     pub fn edges<I>(&mut self, points: &[Point], edges: I, style: &Style)
     where
-        I: IntoIterator<Item = (usize, usize)>,
+        I: IntoIterator<Item = (u32, u32)>,
     {
         self.open_path(style, false);
         for (i, j) in edges {
-            if let (Some(&a), Some(&b)) = (points.get(i), points.get(j)) {
+            if let (Some(&a), Some(&b)) = (points.get(i as usize), points.get(j as usize)) {
                 self.move_to(a);
                 self.line_to(b);
             }

@@ -157,11 +157,7 @@ fn run_algo(algo: Algo, t: &Triangulation, pts: &[Point]) -> (Vec<Point>, Vec<Ed
     let (p, e) = match algo.run(t) {
         Ok(out) => (
             out.points.unwrap_or_else(|| pts.to_vec()),
-            out.graph
-                .edges()
-                .iter()
-                .map(|&(a, b)| (a as usize, b as usize))
-                .collect(),
+            metrics::pairs(&out.graph),
         ),
         Err(_) if algo.method().new_points => (Vec::new(), Vec::new()),
         Err(_) => (pts.to_vec(), Vec::new()),
@@ -202,11 +198,7 @@ pub fn run_instance(
         return Vec::new();
     };
     let truth = metrics::normalize(truth);
-    let rng: Vec<Edge> = lune_graphs::rng(&t)
-        .edges()
-        .iter()
-        .map(|&(a, b)| (a as usize, b as usize))
-        .collect();
+    let rng = metrics::pairs(&lune_graphs::rng(&t));
     let rng_has_truth = truth.iter().all(|e| rng.binary_search(e).is_ok());
     let truth_shape = metrics::graph_shape(pts.len(), &truth);
     let (truth_components, closed) = match expect {

@@ -146,7 +146,7 @@ fn triangulation_error(e: TriangulationError) -> ApiError {
 /// Edge statistics for the comparison table: over the distinct vertices that
 /// the edges index (`n` points, duplicates counted as their representative by
 /// the caller's `is_vertex`).
-fn edges_json(edges: &[(usize, usize)]) -> Value {
+fn edges_json(edges: &[(u32, u32)]) -> Value {
     Value::Array(edges.iter().map(|&(i, j)| json!([i, j])).collect())
 }
 
@@ -155,7 +155,7 @@ fn edges_json(edges: &[(usize, usize)]) -> Value {
 /// element (which would dominate the answer's cost on large inputs).
 enum LayerJson {
     /// `{"edges": [[i, j], ...]}`.
-    Edges(Vec<(usize, usize)>),
+    Edges(Vec<(u32, u32)>),
     /// The Voronoi diagram (see [`voronoi_json`]).
     Voronoi(VoronoiJson),
     /// Anything else (CR, CRWN).
@@ -166,7 +166,7 @@ impl Serialize for LayerJson {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         #[derive(Serialize)]
         struct EdgesOnly<'a> {
-            edges: &'a [(usize, usize)],
+            edges: &'a [(u32, u32)],
         }
         match self {
             LayerJson::Edges(edges) => EdgesOnly { edges }.serialize(s),
@@ -290,12 +290,7 @@ fn layer_out(
             c.filtered = c.filtered.map(|p| scale.point_to_input(p));
         }
     }
-    let edges: Vec<(usize, usize)> = out
-        .graph
-        .edges()
-        .iter()
-        .map(|&(i, j)| (i as usize, j as usize))
-        .collect();
+    let edges = out.graph.edges().to_vec();
     let length = out
         .graph
         .total_length(out.points.as_deref().unwrap_or(points));
