@@ -243,6 +243,77 @@ fn info_lists_limits_layers_presets() {
 }
 
 #[test]
+fn info_layers_are_the_method_table() {
+    let s = Running::start();
+    let v = get(s.addr, "/api/info").json();
+    let names: Vec<&str> = v["layers"]
+        .as_array()
+        .expect("layers")
+        .iter()
+        .map(|l| l["name"].as_str().expect("name"))
+        .collect();
+    let mut want = vec!["voronoi"];
+    want.extend(lune_methods::methods().iter().map(|m| m.name));
+    assert_eq!(names, want);
+    assert_eq!(
+        v["layers"][1]["summary"],
+        lune_methods::methods()[0].summary
+    );
+}
+
+#[test]
+fn rescaled_input_is_answered_in_its_own_units() {
+    // Beyond the exact domain: the triangulation rescales by a power of two,
+    // as the CLI's does; the answer is in the input's units.
+    let s = Running::start();
+    let pts = [
+        [0.0, 0.0],
+        [1e300, 0.0],
+        [0.0, 1e300],
+        [1e300, 1e300],
+        [4e299, 3e299],
+    ];
+    let body = serde_json::json!({
+        "points": pts,
+        "layers": ["delaunay", "cr", "crwn", "voronoi", "curve-noisy"],
+        "radius": 4e299,
+    })
+    .to_string();
+    let r = post(s.addr, "/api/compute", &body);
+    assert_eq!(r.status, 200, "{}", String::from_utf8_lossy(&r.body));
+    let v = r.json();
+    assert_eq!(v["errors"], serde_json::json!({}));
+    let points: Vec<_> = pts
+        .iter()
+        .map(|&[x, y]| lune_delaunay::Point::new(x, y))
+        .collect();
+    let tri = lune_delaunay::triangulate(&points, lune_delaunay::Algorithm::DivideAndConquer)
+        .expect("rescaled");
+    assert!(!tri.scale().is_identity());
+    let want: Vec<_> = tri
+        .edges()
+        .into_iter()
+        .map(|(a, b)| (a.index(), b.index()))
+        .collect();
+    assert_eq!(edges_of(&v["layers"]["delaunay"]["edges"]), want);
+    // The centre's Voronoi vertices lie inside the square, in input units.
+    for p in v["layers"]["voronoi"]["vertices"]
+        .as_array()
+        .expect("vertices")
+    {
+        let (x, y) = (p[0].as_f64().unwrap(), p[1].as_f64().unwrap());
+        assert!(
+            x.abs() < 1e301 && y.abs() < 1e301 && x.abs().max(y.abs()) > 1e298,
+            "{p}"
+        );
+    }
+    assert_eq!(v["layers"]["crwn"]["radius"].as_f64(), Some(4e299));
+    for d in v["layers"]["cr"]["deleted"].as_array().expect("deleted") {
+        assert!(d[2].as_f64().unwrap() > 1e299, "{d}");
+    }
+}
+
+#[test]
 fn delaunay_layer_equals_the_library_on_a_square_with_a_duplicate() {
     let s = Running::start();
     let body = r#"{"points": [[0,0],[1,0],[1,1],[0,1],[1,0]], "layers": ["delaunay"]}"#;

@@ -1,5 +1,6 @@
-//! A small SVG drawing module: points, edges, triangles, polygons (clipped Voronoi cells),
-//! circles, in a viewBox fitted to the data with the y axis pointing up.
+//! lune's one SVG writer: figures of points, edges, triangles, polygons (clipped Voronoi cells),
+//! circles, in a viewBox fitted to the data with the y axis pointing up ([`Figure`]); and line
+//! charts of rates ([`line_chart`]).
 //!
 //! Written by hand rather than with the `svg` crate: a figure is a few `<path>` elements (one per
 //! layer, one subpath per edge or triangle), which keeps a drawing of 10^5 points to a few MB,
@@ -339,6 +340,152 @@ impl Figure {
 }
 
 /// XML-escapes text content.
+/// One line of a [`Chart`]: a name and its `(x, y)` points, `y` a rate in `[0, 1]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Series {
+    /// The legend's name.
+    pub name: String,
+    /// The points, in drawing order.
+    pub points: Vec<(f64, f64)>,
+}
+
+/// A line chart of rates: `x` on a linear axis with the given ticks, `y` in `[0, 1]` as a
+/// percentage, one coloured line with markers per series and a legend.
+#[derive(Debug, Clone, Copy)]
+pub struct Chart<'a> {
+    /// The title above the plot.
+    pub title: &'a str,
+    /// The x axis' label.
+    pub x_label: &'a str,
+    /// The y axis' label.
+    pub y_label: &'a str,
+    /// Where the x ticks go (and the axis' range).
+    pub x_ticks: &'a [f64],
+    /// The lines.
+    pub series: &'a [Series],
+}
+
+/// Twelve distinguishable colours (Tableau 10 and two more); beyond twelve series the colours
+/// repeat with the next marker shape and a dashed line.
+const PALETTE: [&str; 12] = [
+    "#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#7f7f7f",
+    "#17becf", "#bcbd22", "#393b79", "#637939",
+];
+
+/// The SVG of a [`Chart`].
+pub fn line_chart(c: &Chart<'_>) -> String {
+    let n = c.series.len();
+    let (w, ml, mr, mt, mb) = (720.0, 60.0, 190.0, 40.0, 50.0);
+    let h = f64::max(420.0, mt + 18.0 * n as f64 + mb);
+    let (xmin, xmax) = (
+        c.x_ticks.first().copied().unwrap_or(0.0),
+        c.x_ticks.last().copied().unwrap_or(1.0),
+    );
+    let span = if xmax > xmin { xmax - xmin } else { 1.0 };
+    let x = |v: f64| ml + (v - xmin) / span * (w - ml - mr);
+    let y = |r: f64| mt + (1.0 - r) * (h - mt - mb);
+    let mut s = format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" \
+         font-family=\"sans-serif\" font-size=\"12\">\n\
+         <rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n\
+         <text x=\"{ml}\" y=\"22\" font-size=\"14\">{}</text>\n",
+        escape(c.title)
+    );
+    for k in 0..=4 {
+        let r = f64::from(k) / 4.0;
+        let _ = writeln!(
+            s,
+            "<line x1=\"{ml}\" x2=\"{}\" y1=\"{y0}\" y2=\"{y0}\" stroke=\"#ddd\"/>\
+             <text x=\"{}\" y=\"{}\" text-anchor=\"end\">{:.0}%</text>",
+            w - mr,
+            ml - 6.0,
+            y(r) + 4.0,
+            r * 100.0,
+            y0 = y(r)
+        );
+    }
+    for &v in c.x_ticks {
+        let _ = writeln!(
+            s,
+            "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{v}</text>",
+            x(v),
+            h - mb + 18.0
+        );
+    }
+    let _ = writeln!(
+        s,
+        "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n\
+         <text transform=\"translate(16 {}) rotate(-90)\" text-anchor=\"middle\">{}</text>",
+        (ml + w - mr) / 2.0,
+        h - 10.0,
+        escape(c.x_label),
+        (mt + h - mb) / 2.0,
+        escape(c.y_label)
+    );
+    for (k, series) in c.series.iter().enumerate() {
+        let colour = PALETTE[k % PALETTE.len()];
+        let dash = if k >= PALETTE.len() {
+            " stroke-dasharray=\"6 3\""
+        } else {
+            ""
+        };
+        let pts: Vec<String> = series
+            .points
+            .iter()
+            .map(|&(a, b)| format!("{:.1},{:.1}", x(a), y(b)))
+            .collect();
+        let _ = writeln!(
+            s,
+            "<polyline fill=\"none\" stroke=\"{colour}\" stroke-width=\"2\"{dash} points=\"{}\"/>",
+            pts.join(" ")
+        );
+        for &(a, b) in &series.points {
+            s.push_str(&marker(k, x(a), y(b), colour));
+        }
+        let ly = mt + 18.0 * k as f64;
+        let _ = writeln!(
+            s,
+            "<line x1=\"{}\" x2=\"{}\" y1=\"{ly}\" y2=\"{ly}\" stroke=\"{colour}\" stroke-width=\"2\"{dash}/>\
+             {}<text x=\"{}\" y=\"{}\">{}</text>",
+            w - mr + 10.0,
+            w - mr + 34.0,
+            marker(k, w - mr + 22.0, ly, colour),
+            w - mr + 40.0,
+            ly + 4.0,
+            escape(&series.name)
+        );
+    }
+    s.push_str("</svg>\n");
+    s
+}
+
+/// The marker of series `k` at `(x, y)`: a circle, square, triangle or diamond, by `k`.
+fn marker(k: usize, x: f64, y: f64, colour: &str) -> String {
+    match k % 4 {
+        0 => format!("<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"3.5\" fill=\"{colour}\"/>\n"),
+        1 => format!(
+            "<rect x=\"{:.1}\" y=\"{:.1}\" width=\"7\" height=\"7\" fill=\"{colour}\"/>\n",
+            x - 3.5,
+            y - 3.5
+        ),
+        2 => format!(
+            "<path d=\"M{x:.1} {:.1}L{:.1} {:.1}L{:.1} {:.1}Z\" fill=\"{colour}\"/>\n",
+            y - 4.5,
+            x + 4.0,
+            y + 3.0,
+            x - 4.0,
+            y + 3.0
+        ),
+        _ => format!(
+            "<path d=\"M{x:.1} {:.1}L{:.1} {y:.1}L{x:.1} {:.1}L{:.1} {y:.1}Z\" fill=\"{colour}\"/>\n",
+            y - 4.5,
+            x + 4.5,
+            y + 4.5,
+            x - 4.5
+        ),
+    }
+}
+
 fn escape(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
     for c in s.chars() {
@@ -435,5 +582,30 @@ mod tests {
         assert_eq!(layer("cells").matches('Z').count(), 1);
         assert!(svg.contains("r=\"500.00\""));
         assert!(svg.contains("a &lt; b &amp; c"));
+    }
+
+    #[test]
+    fn a_chart_gives_each_series_its_colour_marker_and_legend() {
+        let series: Vec<Series> = (0..13)
+            .map(|k| Series {
+                name: format!("m<{k}>"),
+                points: vec![(0.1, 1.0), (0.2, 0.5)],
+            })
+            .collect();
+        let svg = line_chart(&Chart {
+            title: "a & b",
+            x_label: "eps",
+            y_label: "exact",
+            x_ticks: &[0.1, 0.2],
+            series: &series,
+        });
+        assert_eq!(svg.matches("<polyline").count(), 13);
+        for c in PALETTE {
+            assert!(svg.contains(&format!("stroke=\"{c}\"")), "{c}");
+        }
+        // The thirteenth series repeats the first colour, dashed.
+        assert_eq!(svg.matches("stroke-dasharray").count(), 2);
+        assert!(svg.contains("a &amp; b") && svg.contains("m&lt;12&gt;"));
+        assert!(svg.contains("<rect x=") && svg.contains("<circle cx="));
     }
 }

@@ -20,6 +20,7 @@ use lune_predicates::Point;
 
 use crate::metrics::{self, Evaluation};
 use crate::sample::{Edge, Noise, NoiseKind, SampleError, Shape};
+use lune_io::svg::{line_chart, Chart, Figure, Series, Style};
 use lune_methods::Spec;
 use lune_reconstruct::HullPolicy;
 
@@ -570,84 +571,35 @@ pub fn svg_chart(rows: &[Row], title: &str) -> String {
         .iter()
         .filter(|r| r.noise == 0.0 && r.eps.is_finite())
         .collect();
-    let algos = algos_in(rows);
     let mut eps: Vec<f64> = clean.iter().map(|r| r.eps).collect();
     eps.sort_by(f64::total_cmp);
     eps.dedup();
-    let (w, h, ml, mr, mt, mb) = (720.0, 420.0, 60.0, 170.0, 40.0, 50.0);
-    let (emin, emax) = (
-        eps.first().copied().unwrap_or(0.0),
-        eps.last().copied().unwrap_or(1.0),
-    );
-    let span = if emax > emin { emax - emin } else { 1.0 };
-    let x = |e: f64| ml + (e - emin) / span * (w - ml - mr);
-    let y = |r: f64| mt + (1.0 - r) * (h - mt - mb);
-    let colours = [
-        "#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#7f7f7f",
-        "#17becf",
-    ];
-    let mut s = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w}\" height=\"{h}\" font-family=\"sans-serif\" font-size=\"12\">\n\
-         <rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"{ml}\" y=\"22\" font-size=\"14\">{title}</text>\n"
-    );
-    for k in 0..=4 {
-        let r = k as f64 / 4.0;
-        let _ = writeln!(
-            s,
-            "<line x1=\"{ml}\" x2=\"{}\" y1=\"{y0}\" y2=\"{y0}\" stroke=\"#ddd\"/><text x=\"{}\" y=\"{}\" text-anchor=\"end\">{:.0}%</text>",
-            w - mr,
-            ml - 6.0,
-            y(r) + 4.0,
-            r * 100.0,
-            y0 = y(r)
-        );
-    }
-    for &e in &eps {
-        let _ = writeln!(
-            s,
-            "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{e}</text>",
-            x(e),
-            h - mb + 18.0
-        );
-    }
-    let _ = writeln!(
-        s,
-        "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">eps (larger = sparser)</text>",
-        (ml + w - mr) / 2.0,
-        h - 10.0
-    );
-    for (k, a) in algos.iter().enumerate() {
-        let c = colours[k % colours.len()];
-        let pts: Vec<String> = eps
-            .iter()
-            .filter_map(|&e| {
-                let of: Vec<&&Row> = clean
-                    .iter()
-                    .filter(|r| &r.algo == a && r.eps == e)
-                    .collect();
-                (!of.is_empty()).then(|| {
-                    let rate = of.iter().filter(|r| r.success).count() as f64 / of.len() as f64;
-                    format!("{:.1},{:.1}", x(e), y(rate))
+    let series: Vec<Series> = algos_in(rows)
+        .into_iter()
+        .map(|a| {
+            let points = eps
+                .iter()
+                .filter_map(|&e| {
+                    let of: Vec<&&Row> =
+                        clean.iter().filter(|r| r.algo == a && r.eps == e).collect();
+                    (!of.is_empty()).then(|| {
+                        (
+                            e,
+                            of.iter().filter(|r| r.success).count() as f64 / of.len() as f64,
+                        )
+                    })
                 })
-            })
-            .collect();
-        let _ = writeln!(
-            s,
-            "<polyline fill=\"none\" stroke=\"{c}\" stroke-width=\"2\" points=\"{}\"/>",
-            pts.join(" ")
-        );
-        let ly = mt + 16.0 * k as f64;
-        let _ = writeln!(
-            s,
-            "<line x1=\"{}\" x2=\"{}\" y1=\"{ly}\" y2=\"{ly}\" stroke=\"{c}\" stroke-width=\"2\"/><text x=\"{}\" y=\"{}\">{a}</text>",
-            w - mr + 10.0,
-            w - mr + 30.0,
-            w - mr + 35.0,
-            ly + 4.0
-        );
-    }
-    s.push_str("</svg>\n");
-    s
+                .collect();
+            Series { name: a, points }
+        })
+        .collect();
+    line_chart(&Chart {
+        title,
+        x_label: "eps (larger = sparser)",
+        y_label: "exact",
+        x_ticks: &eps,
+        series: &series,
+    })
 }
 
 /// An SVG picture of a reconstruction: output edges that are true edges in
@@ -659,59 +611,46 @@ pub fn svg_reconstruction(
     truth: Option<&[Edge]>,
     title: &str,
 ) -> String {
-    let (lo, hi) = crate::sample::bbox(points.iter().copied());
-    let size = 560.0;
-    let span = (hi.x - lo.x).max(hi.y - lo.y).max(f64::MIN_POSITIVE);
-    let m = 20.0;
-    let sx = |p: Point| m + (p.x - lo.x) / span * size;
-    let sy = |p: Point| m + 24.0 + (hi.y - p.y) / span * size;
-    let w = m * 2.0 + (hi.x - lo.x) / span * size;
-    let h = m * 2.0 + 24.0 + (hi.y - lo.y) / span * size;
-    let mut s = format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{w:.0}\" height=\"{h:.0}\" font-family=\"sans-serif\" font-size=\"12\">\n\
-         <rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"{m}\" y=\"18\">{title}</text>\n"
-    );
+    /// Truth edges the output misses: blue.
+    const MISSED: Style = Style {
+        stroke: "#1f77b4",
+        width: 2.0,
+        ..Style::EDGES
+    };
+    /// Output edges that are true (or all of them, without a truth): black.
+    const RIGHT: Style = Style {
+        stroke: "black",
+        width: 1.2,
+        ..Style::EDGES
+    };
+    /// Output edges that are not true: red.
+    const WRONG: Style = Style {
+        stroke: "#d62728",
+        width: 2.0,
+        ..Style::EDGES
+    };
     let t = truth.map(metrics::normalize);
     let out = metrics::normalize(edges);
-    let line = |s: &mut String, a: Point, b: Point, style: &str| {
-        let _ = writeln!(
-            s,
-            "<line x1=\"{:.2}\" y1=\"{:.2}\" x2=\"{:.2}\" y2=\"{:.2}\" {style}/>",
-            sx(a),
-            sy(a),
-            sx(b),
-            sy(b)
-        );
-    };
+    let u32s = |e: &Edge| (e.0 as u32, e.1 as u32);
+    let in_truth = |e: &Edge| t.as_ref().is_none_or(|t| t.binary_search(e).is_ok());
+    let mut fig = Figure::fit(points);
     if let Some(t) = &t {
-        for e in t.iter().filter(|e| out.binary_search(e).is_err()) {
-            line(
-                &mut s,
-                points[e.0],
-                points[e.1],
-                "stroke=\"#1f77b4\" stroke-width=\"2\" stroke-dasharray=\"4 3\"",
-            );
-        }
+        let missed = t.iter().filter(|e| out.binary_search(e).is_err()).map(u32s);
+        fig.edges(points, missed, &MISSED.with_class("missed"));
     }
-    for e in &out {
-        let ok = t.as_ref().is_none_or(|t| t.binary_search(e).is_ok());
-        let style = if ok {
-            "stroke=\"black\" stroke-width=\"1.2\""
-        } else {
-            "stroke=\"#d62728\" stroke-width=\"2\""
-        };
-        line(&mut s, points[e.0], points[e.1], style);
-    }
-    for &p in points {
-        let _ = writeln!(
-            s,
-            "<circle cx=\"{:.2}\" cy=\"{:.2}\" r=\"1.6\" fill=\"#555\"/>",
-            sx(p),
-            sy(p)
-        );
-    }
-    s.push_str("</svg>\n");
-    s
+    fig.edges(
+        points,
+        out.iter().filter(|e| in_truth(e)).map(u32s),
+        &RIGHT.with_class("right"),
+    );
+    fig.edges(
+        points,
+        out.iter().filter(|e| !in_truth(e)).map(u32s),
+        &WRONG.with_class("wrong"),
+    );
+    fig.points(points, &Style::POINTS);
+    fig.caption(title);
+    fig.finish()
 }
 
 /// Reads a plain point file leniently (for the curve-data `points-only`
