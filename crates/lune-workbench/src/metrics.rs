@@ -11,7 +11,10 @@
 //!   true polyline `B`, divided by the diagonal of `B`'s bounding box.
 //!   These are `f64` *constructions*, computed as follows, and are not exact:
 //!   every segment of `A` is cut into pieces of length at most `h = diag /
-//!   2000` (both endpoints and each cut point are sample points, each
+//!   2000`, and into at most [`MAX_PIECES`] pieces, so that the work is
+//!   bounded by the number of segments whatever their lengths (a segment
+//!   longer than `MAX_PIECES · h`, which is more than 30 diagonals, is cut
+//!   into pieces of `l / MAX_PIECES`) (both endpoints and each cut point are sample points, each
 //!   weighted by the length it stands for), and for each sample point the
 //!   exact-in-`f64` point-to-segment distance to the nearest segment of `B`
 //!   is taken (a bucket grid finds it; the search is complete, not
@@ -24,6 +27,9 @@
 
 use crate::sample::{bbox, unvisited_bound, Edge};
 use lune_predicates::Point;
+
+/// The most pieces one segment is cut into for the distances (`2^16`).
+pub const MAX_PIECES: usize = 1 << 16;
 
 /// Edge-set comparison.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -245,7 +251,12 @@ fn directed(from: &[(Point, Point)], grid: &SegGrid, to: &[(Point, Point)], h: f
     };
     for &(p, q) in from {
         let l = (q.x - p.x).hypot(q.y - p.y);
-        let k = ((l / h).ceil() as usize).max(1);
+        // `l / h` may be huge (or infinite): the cap bounds the loop.
+        let k = if l / h < MAX_PIECES as f64 {
+            ((l / h).ceil() as usize).max(1)
+        } else {
+            MAX_PIECES
+        };
         let w = l / k as f64;
         for i in 0..=k {
             let f = i as f64 / k as f64;
@@ -265,10 +276,19 @@ fn directed(from: &[(Point, Point)], grid: &SegGrid, to: &[(Point, Point)], h: f
 pub fn point_segment_distance(x: Point, p: Point, q: Point) -> f64 {
     let (dx, dy) = (q.x - p.x, q.y - p.y);
     let l2 = dx * dx + dy * dy;
-    let t = if l2 > 0.0 {
+    let t = if l2.is_finite() && l2 >= f64::MIN_POSITIVE {
         (((x.x - p.x) * dx + (x.y - p.y) * dy) / l2).clamp(0.0, 1.0)
     } else {
-        0.0
+        // |pq|² overflows or underflows: the same parameter from the
+        // direction divided by its largest component.
+        let s = dx.abs().max(dy.abs());
+        if s > 0.0 && s.is_finite() {
+            let (ux, uy) = (dx / s, dy / s);
+            let along = (x.x - p.x) / s * ux + (x.y - p.y) / s * uy;
+            (along / (ux * ux + uy * uy)).clamp(0.0, 1.0)
+        } else {
+            0.0
+        }
     };
     let (cx, cy) = (p.x + t * dx, p.y + t * dy);
     (x.x - cx).hypot(x.y - cy)
@@ -298,8 +318,12 @@ impl SegGrid {
         if !(cell.is_finite() && cell > 0.0) {
             cell = 1.0;
         }
-        let w = ((wd / cell) as usize + 1).min(side as usize + 1);
-        let h = ((ht / cell) as usize + 1).min(side as usize + 1);
+        let w = ((wd / cell) as usize)
+            .saturating_add(1)
+            .min(side as usize + 1);
+        let h = ((ht / cell) as usize)
+            .saturating_add(1)
+            .min(side as usize + 1);
         let cell = cell.max(wd / w as f64).max(ht / h as f64);
         let mut g = SegGrid {
             lo,
@@ -474,5 +498,19 @@ mod tests {
                 .fold(f64::INFINITY, f64::min);
             assert_eq!(g.nearest(&segs, x), scan);
         }
+    }
+
+    #[test]
+    fn a_far_output_edge_is_scored_in_bounded_time() {
+        // issue 19, item 3: an output edge 1e300 long beside a unit truth
+        // was cut into 1e303 pieces; now into at most MAX_PIECES.
+        let truth = [Point::new(0.0, 0.0), Point::new(1.0, 0.0)];
+        let out = [Point::new(0.0, 0.0), Point::new(1e300, 0.0)];
+        let d = distances(&out, &[(0, 1)], &truth, &[(0, 1)]).expect("both have edges");
+        assert!(d.hausdorff > 1e299 && d.hausdorff.is_finite(), "{d:?}");
+        assert!(d.truth_to_output < 1e-12, "{d:?}"); // the truth lies on the output
+        let inf = [Point::new(0.0, 0.0), Point::new(f64::MAX, f64::MAX)];
+        let d = distances(&inf, &[(0, 1)], &truth, &[(0, 1)]).expect("both have edges");
+        assert!(d.hausdorff > 1e300, "{d:?}");
     }
 }
