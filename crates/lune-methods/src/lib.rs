@@ -66,8 +66,9 @@ pub enum Param {
     Beta,
     /// `--hull finite|infinite|clip`: how CR counts hull sites' cells.
     Hull,
-    /// `--radius R`: CRWN's prune-circle radius, a positive finite number in
-    /// the input's units (default: the thesis's `rho/2`).
+    /// `--radius R`: CRWN's prune-circle radius, a positive finite number
+    /// (default: the thesis's `rho/2`). The front ends take it in the input's
+    /// units and hand it to `Spec::with_radius` in the triangulation's.
     Radius,
 }
 
