@@ -29,6 +29,10 @@ use lune_methods::Spec;
 /// The graphs of the clean panel.
 pub const CLEAN_GRAPHS: &str =
     "delaunay,gabriel,rng,beta=1.7,nng,emst,urquhart,crust,nn-crust,conservative-crust,cr,curve";
+/// The reconstructions of the clean panel scored against the truth (a subset of [`CLEAN_GRAPHS`]).
+pub const CLEAN_SCORED: &[&str] = &["crust", "nn-crust", "conservative-crust", "cr", "curve"];
+/// The reconstructions of the noisy panel scored against the truth (a subset of [`NOISY_GRAPHS`]).
+pub const NOISY_SCORED: &[&str] = &["nn-crust", "cr", "crwn", "curve-noisy"];
 /// The graphs of the noisy panel.
 pub const NOISY_GRAPHS: &str = "delaunay,rng,nn-crust,cr,crwn,curve-noisy";
 
@@ -200,16 +204,8 @@ pub fn run(args: &DemoArgs) -> Result<(), CliError> {
     let (shape, clean, noisy) = samples(args)?;
     let clean_cmp = comparison_of(&clean.points, CLEAN_GRAPHS)?;
     let noisy_cmp = comparison_of(&noisy.points, NOISY_GRAPHS)?;
-    let clean_scores = scores(
-        &clean_cmp,
-        &clean,
-        &["crust", "nn-crust", "conservative-crust", "cr", "curve"],
-    );
-    let noisy_scores = scores(
-        &noisy_cmp,
-        &noisy,
-        &["nn-crust", "cr", "crwn", "curve-noisy"],
-    );
+    let clean_scores = scores(&clean_cmp, &clean, CLEAN_SCORED);
+    let noisy_scores = scores(&noisy_cmp, &noisy, NOISY_SCORED);
 
     // Build everything in memory first: nothing is half-written on an error above.
     let clean_title = format!(

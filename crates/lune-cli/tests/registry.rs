@@ -40,6 +40,18 @@ fn the_cli_lists_name_methods_of_the_table() {
             assert!(name.parse::<Spec>().is_ok(), "`{name}` is not in the table");
         }
     }
+    // The demo scores only panels it draws.
+    for (scored, drawn) in [
+        (lune_cli::demo::CLEAN_SCORED, lune_cli::demo::CLEAN_GRAPHS),
+        (lune_cli::demo::NOISY_SCORED, lune_cli::demo::NOISY_GRAPHS),
+    ] {
+        for name in scored {
+            assert!(
+                drawn.split(',').any(|d| d == *name),
+                "the demo scores `{name}`, which it does not draw"
+            );
+        }
+    }
     // The experiment's standard comparison resolves through the table.
     assert_eq!(lune_workbench::experiment::standard_algos().len(), 11);
 }
