@@ -231,6 +231,14 @@ pub fn read_truth(args: &EvalArgs) -> Result<(Vec<Point>, Vec<Edge>), CliError> 
 pub fn read_output(arg: &str, truth_points: &[Point]) -> Result<(Vec<Point>, Vec<Edge>), CliError> {
     let (name, text) = read_source(arg)?;
     let body = text.trim_start_matches('\u{feff}').trim_start();
+    if is_blank(body) {
+        // A failed `lune graph ... > out` leaves an empty file: that is no reconstruction.
+        return Err(bad(
+            &name,
+            None,
+            "empty: there is no reconstruction to score (did the command that wrote it fail?)",
+        ));
+    }
     if body.starts_with('{') {
         parse_graph_json(&name, body)
     } else if is_ply(&text) {
@@ -239,6 +247,12 @@ pub fn read_output(arg: &str, truth_points: &[Point]) -> Result<(Vec<Point>, Vec
         let edges = parse_edges(&name, &text, truth_points.len())?;
         Ok((truth_points.to_vec(), edges))
     }
+}
+
+/// True for text with nothing but blank lines and `#` comments.
+fn is_blank(text: &str) -> bool {
+    text.lines()
+        .all(|l| l.split('#').next().unwrap_or("").trim().is_empty())
 }
 
 fn shape_json(g: &GraphShape) -> serde_json::Value {
@@ -297,7 +311,12 @@ pub fn to_text(ev: &Evaluation, n_out: usize, n_truth: usize) -> String {
                 "true positives    {} (false positives {}, false negatives {})",
                 e.true_positives, e.false_positives, e.false_negatives
             );
-            let _ = writeln!(s, "precision         {:.6}", e.precision);
+            let none = if e.true_positives + e.false_positives == 0 {
+                " (the output has no edges)"
+            } else {
+                ""
+            };
+            let _ = writeln!(s, "precision         {:.6}{none}", e.precision);
             let _ = writeln!(s, "recall            {:.6}", e.recall);
             let _ = writeln!(s, "f1                {:.6}", e.f1);
         }

@@ -375,6 +375,61 @@ fn bad_eval_files_exit_2_name_the_line_and_write_nothing() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("line 2"));
 }
 
+/// Issue 17 item 2: `lune eval --truth T <(lune graph cr BAD)` scored the failed command's empty
+/// output as precision 1 and exit 0.
+#[test]
+fn an_empty_or_failed_reconstruction_is_no_success() {
+    let d = dir("empty-eval");
+    let truth = save(
+        &d,
+        "truth.ply",
+        &lune(&["sample", "circle", "--n", "12", "--format", "ply"]),
+    );
+    for (name, text) in [("empty.txt", ""), ("blank.txt", "\n# nothing\n  \n")] {
+        let f = d.join(name);
+        std::fs::write(&f, text).unwrap();
+        let o = lune(&["eval", "--truth", path(&truth), path(&f)]);
+        assert_eq!(o.status.code(), Some(2), "{name}");
+        assert!(o.stdout.is_empty(), "{name}");
+        let msg = String::from_utf8_lossy(&o.stderr);
+        assert!(msg.contains("empty") && msg.contains(name), "{name}: {msg}");
+    }
+    // A graph command that fails writes nothing; eval on its output fails too.
+    let bad = d.join("bad.txt");
+    std::fs::write(&bad, "0 0\n1 x\n").unwrap();
+    let failed = lune(&["graph", "cr", path(&bad)]);
+    assert_eq!(failed.status.code(), Some(2));
+    let out = d.join("failed.txt");
+    std::fs::write(&out, &failed.stdout).unwrap();
+    assert_eq!(
+        lune(&["eval", "--truth", path(&truth), path(&out)])
+            .status
+            .code(),
+        Some(2)
+    );
+    // A reconstruction with points and no edges is a reconstruction, scored precision 0.
+    let none = d.join("none.json");
+    let sampled = lune_io_points(&truth);
+    std::fs::write(&none, format!("{{\"points\": {sampled}, \"edges\": []}}")).unwrap();
+    let ev = eval_json(&["--truth", path(&truth), path(&none)]);
+    assert_eq!(ev["edges"]["precision"], 0.0);
+    assert_eq!(ev["edges"]["f1"], 0.0);
+    assert_eq!(ev["edges"]["exact"], false);
+    let text = ok(&lune(&["eval", "--truth", path(&truth), path(&none)]));
+    assert!(
+        text.contains("precision         0.000000 (the output has no edges)"),
+        "{text}"
+    );
+}
+
+/// The points of a PLY `lune sample` wrote, as a JSON array.
+fn lune_io_points(ply: &std::path::Path) -> String {
+    let text = std::fs::read_to_string(ply).unwrap();
+    let c = lune_io::ply::read(&text).unwrap();
+    let pts: Vec<[f64; 2]> = c.points.iter().map(|p| [p.x, p.y]).collect();
+    serde_json::to_string(&pts).unwrap()
+}
+
 #[test]
 fn tiny_experiment_writes_csv_table_and_chart() {
     let d = dir("experiment");

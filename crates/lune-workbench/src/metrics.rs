@@ -42,7 +42,7 @@ pub struct EdgeScore {
     pub false_positives: usize,
     /// True edges missing from the output.
     pub false_negatives: usize,
-    /// `tp / (tp + fp)`, 1 for an empty output.
+    /// `tp / (tp + fp)`; for an empty output, 1 if the truth is empty too and 0 otherwise.
     pub precision: f64,
     /// `tp / (tp + fn)`, 1 for an empty truth.
     pub recall: f64,
@@ -129,8 +129,14 @@ pub fn edge_score(output: &[Edge], truth: &[Edge]) -> EdgeScore {
     let tp = o.iter().filter(|e| t.binary_search(e).is_ok()).count();
     let fp = o.len() - tp;
     let fneg = t.len() - tp;
+    // An empty output is vacuously precise only against an empty truth: missing every true
+    // edge is no success (`lune eval` once printed precision 1 for a failed reconstruction).
     let precision = if o.is_empty() {
-        1.0
+        if t.is_empty() {
+            1.0
+        } else {
+            0.0
+        }
     } else {
         tp as f64 / o.len() as f64
     };
@@ -459,7 +465,12 @@ mod tests {
     fn empty_output_and_components() {
         let t = vec![(0, 1), (1, 2), (2, 3), (0, 3)];
         let s = edge_score(&[], &t);
-        assert_eq!((s.precision, s.recall, s.f1), (1.0, 0.0, 0.0));
+        assert_eq!((s.precision, s.recall, s.f1), (0.0, 0.0, 0.0));
+        let s = edge_score(&[], &[]);
+        assert_eq!(
+            (s.precision, s.recall, s.f1, s.exact),
+            (1.0, 1.0, 1.0, true)
+        );
         assert!(distances(&square(), &[], &square(), &t).is_none());
         let g = graph_shape(6, &[(0, 1), (2, 3)]);
         assert_eq!((g.components, g.isolated), (2, 2));
