@@ -24,7 +24,7 @@ use crate::graph::{compute, parse_spec, Hull};
 use crate::pipeline::{load, report_duplicates, triangulate_loaded, with_stdout, Triangulated};
 use lune_io::points::Source;
 use lune_io::svg::{Figure, Style};
-use lune_methods::{Param, Spec};
+use lune_methods::{Param, RadiusChoice, Spec};
 
 /// The graphs `lune compare` draws when `--graphs` is not given.
 pub const DEFAULT_GRAPHS: &str = "delaunay,gabriel,rng,beta=1.7,nng,emst,crust,nn-crust,cr";
@@ -66,9 +66,10 @@ pub struct CompareArgs {
     /// For cr and crwn: how hull sites' unbounded Voronoi cells count.
     #[arg(long, value_enum, default_value_t = Hull::Finite)]
     pub hull: Hull,
-    /// For crwn: the prune-circle radius, overriding rho/2.
-    #[arg(long, value_name = "R")]
-    pub radius: Option<f64>,
+    /// For crwn: the prune-circle radius: R > 0 (input units), `select` (default) or `thesis`
+    /// (rho/2), as `lune graph crwn --radius`.
+    #[arg(long, value_name = "R|select|thesis", value_parser = crate::graph::parse_radius)]
+    pub radius: Option<RadiusChoice>,
     /// Panels per row.
     #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u16).range(1..=12))]
     pub columns: u16,
@@ -136,7 +137,7 @@ pub fn compare(
     tri: &Triangulated,
     kinds: &[Spec],
     hull: Hull,
-    radius: Option<f64>,
+    radius: Option<RadiusChoice>,
 ) -> Result<Comparison, CliError> {
     let t = &tri.triangulation;
     let mut panels = Vec::with_capacity(kinds.len());
@@ -445,13 +446,6 @@ pub fn render_json(c: &Comparison) -> serde_json::Value {
 /// # Errors
 /// Bad input or usage ([`CliError`], exit 2); a failed write.
 pub fn run(args: &CompareArgs) -> Result<(), CliError> {
-    if let Some(r) = args.radius {
-        if !(r.is_finite() && r > 0.0) {
-            return Err(CliError::Usage(format!(
-                "--radius {r}: need a positive finite number"
-            )));
-        }
-    }
     let loaded = load(&Source::from_arg(&args.file))?;
     let tri = triangulate_loaded(&loaded, Algorithm::DivideAndConquer)?;
     report_duplicates(&tri.triangulation);

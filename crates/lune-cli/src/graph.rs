@@ -8,7 +8,7 @@ use std::time::{Duration, Instant};
 
 use clap::{Args, ValueEnum};
 use lune_delaunay::Algorithm;
-use lune_methods::{MethodError, Output, Param, Spec};
+use lune_methods::{MethodError, Output, Param, RadiusChoice, Spec};
 use lune_predicates::Point;
 use lune_reconstruct::HullPolicy;
 
@@ -109,9 +109,11 @@ pub struct GraphArgs {
     /// For cr and crwn: how hull sites' unbounded Voronoi cells count (default finite).
     #[arg(long, value_enum)]
     pub hull: Option<Hull>,
-    /// For crwn: the prune-circle radius, overriding rho/2 (a positive number, input units).
-    #[arg(long, value_name = "R", value_parser = parse_radius)]
-    pub radius: Option<f64>,
+    /// For crwn: the prune-circle radius: a positive number (input units), `select` (the
+    /// default: the smallest of rho/2 * sqrt(2)^j, j < 7, whose result has the fewest vertices
+    /// of degree other than 2) or `thesis` (the thesis's rho/2).
+    #[arg(long, value_name = "R|select|thesis", value_parser = parse_radius)]
+    pub radius: Option<RadiusChoice>,
     /// Point file (`x y` per line), or `-` for standard input.
     #[arg(value_name = "FILE")]
     pub file: String,
@@ -125,11 +127,12 @@ pub fn parse_spec(s: &str) -> Result<Spec, MethodError> {
     s.parse()
 }
 
-fn parse_radius(s: &str) -> Result<f64, String> {
-    match s.parse::<f64>() {
-        Ok(r) if r.is_finite() && r > 0.0 => Ok(r),
-        _ => Err(format!("`{s}` is not a positive finite number")),
-    }
+/// Parses `--radius` (a clap value parser).
+///
+/// # Errors
+/// Not a positive finite number, `select` or `thesis`.
+pub fn parse_radius(s: &str) -> Result<RadiusChoice, MethodError> {
+    s.parse()
 }
 
 fn hull_policy(h: Hull) -> HullPolicy {
@@ -148,15 +151,19 @@ fn hull_policy(h: Hull) -> HullPolicy {
 pub fn with_options(
     spec: Spec,
     hull: Option<Hull>,
-    radius: Option<f64>,
+    radius: Option<RadiusChoice>,
     tri: &Triangulated,
 ) -> Result<Spec, CliError> {
     let mut spec = spec;
     if let Some(h) = hull {
         spec = spec.with_hull(hull_policy(h)).map_err(usage)?;
     }
-    if let Some(r) = radius {
-        spec = spec.with_radius(tri.to_internal(r)).map_err(usage)?;
+    match radius {
+        Some(RadiusChoice::Value(r)) => {
+            spec = spec.with_radius(tri.to_internal(r)).map_err(usage)?;
+        }
+        Some(RadiusChoice::Rule(rule)) => spec = spec.with_radius_rule(rule).map_err(usage)?,
+        None => {}
     }
     Ok(spec)
 }

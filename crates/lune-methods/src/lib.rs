@@ -36,6 +36,7 @@ use lune_delaunay::Triangulation;
 use lune_graphs::Graph;
 use lune_predicates::domain::MAX_BETA;
 use lune_predicates::Point;
+pub use lune_reconstruct::crwn::RadiusRule;
 use lune_reconstruct::{CrwnParams, DeletedEdge, Filtered, HullPolicy};
 
 /// Where a method comes from.
@@ -87,7 +88,10 @@ impl Param {
         match self {
             Param::Beta => "B >= 1 (at most 2^64), in the name: beta=B",
             Param::Hull => "finite | infinite | clip (default finite)",
-            Param::Radius => "prune-circle radius R > 0, input units (default rho/2)",
+            Param::Radius => {
+                "prune-circle radius: R > 0 (input units), `select` (default: the self-consistent \
+                 radius among rho/2 * sqrt(2)^j, j < 7) or `thesis` (rho/2)"
+            }
         }
     }
 }
@@ -145,6 +149,34 @@ pub struct Params {
     beta: Option<f64>,
     hull: HullPolicy,
     radius: Option<f64>,
+    rule: RadiusRule,
+}
+
+/// CRWN's radius as a front end names it: `select`, `thesis`, or a positive number.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum RadiusChoice {
+    /// A rule ([`RadiusRule`]).
+    Rule(RadiusRule),
+    /// A radius, in the front end's (input) units.
+    Value(f64),
+}
+
+impl FromStr for RadiusChoice {
+    type Err = MethodError;
+
+    /// `select`, `thesis`, or a positive finite number.
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s {
+            "select" => Ok(RadiusChoice::Rule(RadiusRule::Select)),
+            "thesis" => Ok(RadiusChoice::Rule(RadiusRule::Thesis)),
+            _ => match s.parse::<f64>() {
+                Ok(r) if r.is_finite() && r > 0.0 => Ok(RadiusChoice::Value(r)),
+                _ => Err(MethodError::Usage(format!(
+                    "`{s}` is not a radius: a positive finite number, `select` or `thesis`"
+                ))),
+            },
+        }
+    }
 }
 
 /// The one result type of every method.
@@ -211,6 +243,7 @@ fn run_crwn(t: &Triangulation, p: &Params) -> Result<Output, MethodError> {
     let params = CrwnParams {
         hull: p.hull,
         radius: p.radius,
+        rule: p.rule,
         ..CrwnParams::default()
     };
     let out = lune_reconstruct::crwn_on(t, &params).map_err(|e| points_error("crwn", e))?;
@@ -500,6 +533,22 @@ impl Spec {
         self.params.radius
     }
 
+    /// The radius rule used without an override.
+    pub fn radius_rule(&self) -> RadiusRule {
+        self.params.rule
+    }
+
+    /// The same method with the radius rule `rule` (and no override).
+    ///
+    /// # Errors
+    /// [`MethodError::Usage`] if the method takes no radius.
+    pub fn with_radius_rule(mut self, rule: RadiusRule) -> Result<Spec, MethodError> {
+        self.require(Param::Radius)?;
+        self.params.radius = None;
+        self.params.rule = rule;
+        Ok(self)
+    }
+
     /// The same method with hull policy `hull`.
     ///
     /// # Errors
@@ -550,7 +599,11 @@ impl Spec {
     /// experiment's CSV.
     pub fn label(&self) -> String {
         if self.method.takes(Param::Hull) {
-            format!("{}-{}", self.method.label, self.params.hull)
+            let thesis = self.method.takes(Param::Radius)
+                && self.params.radius.is_none()
+                && self.params.rule == RadiusRule::Thesis;
+            let rule = if thesis { "-thesis" } else { "" };
+            format!("{}-{}{rule}", self.method.label, self.params.hull)
         } else if let Some(b) = self.params.beta {
             format!("{}={b}", self.method.label)
         } else {

@@ -2,8 +2,12 @@
 //!
 //! # Definition (Das, MSc thesis, ch. 4), with lune's choices
 //! 1. **Radius.** `rho` = the mean, over the samples, of the smallest
-//!    distance from a sample to the vertices of its Voronoi cell; the prune
-//!    circle's radius is `r = rho / 2` ([`CrwnParams::radius`] overrides it).
+//!    distance from a sample to the vertices of its Voronoi cell; the
+//!    thesis's prune circle has radius `r = rho / 2` ([`RadiusRule::Thesis`]).
+//!    lune's default ([`RadiusRule::Select`]) tries `r = rho/2 · √2^j` for
+//!    `j = 0 … 6` and keeps the smallest radius whose result (CR on `S'`) has
+//!    the fewest vertices of degree other than 2 (see [`RadiusRule`] for why);
+//!    [`CrwnParams::radius`] overrides both.
 //!    The smallest distance to a cell vertex is the smallest circumradius of
 //!    the Delaunay triangles at the sample. Hull cells follow the CR policy
 //!    ([`HullPolicy`]): `Finite` takes the finite vertices (samples with none
@@ -100,13 +104,47 @@ pub enum NoValidPair {
     Skip,
 }
 
+/// How the prune radius is chosen when [`CrwnParams::radius`] gives none.
+///
+/// # Why `Select` is the default
+/// Under the thesis's noise model (several points per sample, within
+/// `eps/2 · f(p)` of it) the nearest-neighbour spacing, and with it `rho`,
+/// shrinks with the number of points per sample: `rho/2` circles then hold
+/// one point each and the filter does nothing (a 120-point blob with three
+/// noise points per sample: 321 circles of one point, CR with degree 4). A
+/// radius that filters there merges the samples of a curve sampled once per
+/// point, where `rho/2` is right. No single multiple of a spacing statistic
+/// serves both (measured: `docs/reconstruction.md`, "CRWN's radius"); the
+/// self-consistency rule does: among `rho/2 · √2^j`, `j = 0 … 6`, the smallest
+/// radius whose CR result has the fewest vertices of degree ≠ 2 (an
+/// unsupervised score: a curve has degree 2 everywhere but at its ends). It
+/// stops early at a score of 0. It is chosen on a tuning half of the noisy
+/// sweep (shapes circle, limaçon, superellipse, two circles; seeds 0–3) and
+/// reported on a held-out half (ellipse, rose, blob, annulus; seeds 100–103):
+/// `cargo run --profile test -p lune-workbench --example crwn_radius -- test`.
+///
+/// Cost: up to [`SELECT_STEPS`] filters and CRs instead of one.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum RadiusRule {
+    /// The self-consistent radius among `rho/2 · √2^j` (default).
+    #[default]
+    Select,
+    /// The thesis's `rho / 2`.
+    Thesis,
+}
+
+/// The candidates [`RadiusRule::Select`] tries: `rho/2 · √2^j`, `j < SELECT_STEPS`.
+pub const SELECT_STEPS: u32 = 7;
+
 /// CRWN's options; `Default` is the documented default of each.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct CrwnParams {
     /// Hull policy for `rho` and for the final CR.
     pub hull: HullPolicy,
-    /// Prune-circle radius; `None` for `rho / 2`.
+    /// Prune-circle radius; `None` for the radius of [`CrwnParams::rule`].
     pub radius: Option<f64>,
+    /// The rule that picks the radius when `radius` is `None`.
+    pub rule: RadiusRule,
     /// Points on a circle: inside or not.
     pub boundary: Boundary,
     /// A circle holding only its seed.
@@ -270,22 +308,70 @@ pub fn crwn(points: &[Point], params: &CrwnParams) -> Result<CrwnOutput, CrwnErr
 /// As [`crwn`] (`S'` is triangulated for CR).
 pub fn crwn_on(t: &Triangulation, params: &CrwnParams) -> Result<CrwnOutput, CrwnError> {
     check_radius(params)?;
-    let filtered = walk(t, params, false)?;
-    let cr = cr_points(&filtered.points, params.hull)?;
-    Ok(CrwnOutput { filtered, cr })
+    match (params.radius, params.rule, rho(t, params.hull)) {
+        (None, RadiusRule::Select, Some(rho)) if rho > 0.0 => select(t, params, rho),
+        _ => {
+            let filtered = walk(t, params, false)?;
+            let cr = cr_points(&filtered.points, params.hull)?;
+            Ok(CrwnOutput { filtered, cr })
+        }
+    }
 }
 
-/// The filter alone (steps 1–7), with the 2-d-tree walk.
+/// [`RadiusRule::Select`]: CRWN at `rho/2 · √2^j` for `j < SELECT_STEPS`, the
+/// first result with the fewest vertices of degree other than 2.
+fn select(t: &Triangulation, params: &CrwnParams, rho: f64) -> Result<CrwnOutput, CrwnError> {
+    let mut best: Option<(usize, CrwnOutput)> = None;
+    let mut r = rho / 2.0;
+    for _ in 0..SELECT_STEPS {
+        let fixed = CrwnParams {
+            radius: Some(r),
+            ..*params
+        };
+        let filtered = walk(t, &fixed, false)?;
+        let cr = cr_points(&filtered.points, params.hull)?;
+        let score = off_degree_two(cr.graph.num_vertices(), cr.graph.edges());
+        if best.as_ref().is_none_or(|(b, _)| score < *b) {
+            best = Some((score, CrwnOutput { filtered, cr }));
+        }
+        if score == 0 {
+            break;
+        }
+        r *= core::f64::consts::SQRT_2;
+    }
+    Ok(best.expect("SELECT_STEPS > 0").1)
+}
+
+/// The number of vertices (of `n`) whose degree is not 2.
+fn off_degree_two(n: usize, edges: &[(u32, u32)]) -> usize {
+    let mut degree = vec![0u32; n];
+    for &(a, b) in edges {
+        degree[a as usize] += 1;
+        degree[b as usize] += 1;
+    }
+    degree.iter().filter(|&&d| d != 2).count()
+}
+
+/// The radius [`crwn_on`] uses on `t` (for the filter-only entry points).
+fn resolved(t: &Triangulation, params: &CrwnParams) -> Result<CrwnParams, CrwnError> {
+    Ok(match (params.radius, params.rule) {
+        (None, RadiusRule::Select) => CrwnParams {
+            radius: crwn_on(t, params)?.filtered.radius,
+            ..*params
+        },
+        _ => *params,
+    })
+}
+
+/// The filter alone (steps 1–7), with the 2-d-tree walk ([`RadiusRule::Select`]
+/// runs CR to choose the radius).
 ///
 /// # Errors
 /// As [`crwn`].
 pub fn crwn_filter(points: &[Point], params: &CrwnParams) -> Result<Filtered, CrwnError> {
     check_radius(params)?;
-    walk(
-        &triangulate(points, Algorithm::DivideAndConquer)?,
-        params,
-        false,
-    )
+    let t = triangulate(points, Algorithm::DivideAndConquer)?;
+    walk(&t, &resolved(&t, params)?, false)
 }
 
 /// The same filter with linear scans for "inside" and "nearest remaining"
@@ -295,11 +381,8 @@ pub fn crwn_filter(points: &[Point], params: &CrwnParams) -> Result<Filtered, Cr
 /// As [`crwn`].
 pub fn crwn_naive(points: &[Point], params: &CrwnParams) -> Result<Filtered, CrwnError> {
     check_radius(params)?;
-    walk(
-        &triangulate(points, Algorithm::DivideAndConquer)?,
-        params,
-        true,
-    )
+    let t = triangulate(points, Algorithm::DivideAndConquer)?;
+    walk(&t, &resolved(&t, params)?, true)
 }
 
 /// [`CrwnError::BadRadius`] for an override that is not finite and positive
@@ -771,6 +854,54 @@ mod tests {
     use super::*;
     use lune_workbench::sample::{Noise, NoiseKind, Shape};
     use proptest::prelude::*;
+
+    /// Issue 17 item 1: with the thesis's `rho/2`, the thesis's own noise model (three
+    /// points per sample) is barely filtered: most circles hold their seed alone and CR
+    /// branches. The default rule filters it into a closed curve of degree 2.
+    #[test]
+    fn the_default_radius_filters_the_thesis_noise_model() {
+        for (shape, n, seed) in [("blob", 120, 1), ("blob", 120, 2), ("ellipse", 60, 1)] {
+            let p = Shape::named(shape).unwrap().prepare();
+            let r = p.uniform(n, 0.0, seed).unwrap();
+            let noise = Noise {
+                factor: 0.1,
+                per_sample: 3,
+                kind: NoiseKind::Disk,
+                outliers: 0,
+            };
+            let pts = p.noisy(&r, &noise, seed).unwrap().points;
+            let thesis = CrwnParams {
+                rule: RadiusRule::Thesis,
+                ..CrwnParams::default()
+            };
+            let t = crwn(&pts, &thesis).unwrap();
+            let single = t
+                .filtered
+                .circles
+                .iter()
+                .filter(|c| c.choice == Choice::Single);
+            assert!(
+                single.count() * 2 > t.filtered.circles.len(),
+                "{shape} {seed}"
+            );
+            let g = &t.cr.graph;
+            assert!(
+                off_degree_two(g.num_vertices(), g.edges()) > n / 10,
+                "{shape} {seed}"
+            );
+            let d = crwn(&pts, &CrwnParams::default()).unwrap();
+            let g = &d.cr.graph;
+            let stats = g.stats();
+            assert!(stats.max_degree <= 3, "{shape} {seed}: {stats:?}");
+            assert!(
+                off_degree_two(g.num_vertices(), g.edges()) <= 2,
+                "{shape} {seed}"
+            );
+            assert_eq!(stats.components, 1, "{shape} {seed}");
+            assert!(d.filtered.points.len() < pts.len() / 2, "{shape} {seed}");
+            assert!(d.filtered.radius.unwrap() > t.filtered.radius.unwrap());
+        }
+    }
 
     fn noisy_circle(n: usize, per: usize, factor: f64, seed: u64) -> Vec<Point> {
         let p = Shape::named("circle").unwrap().prepare();

@@ -21,7 +21,7 @@ use lune_predicates::Point;
 use crate::metrics::{self, Evaluation};
 use crate::sample::{Edge, Noise, NoiseKind, SampleError, Shape};
 use lune_io::svg::{line_chart, Chart, Figure, Series, Style};
-use lune_methods::Spec;
+use lune_methods::{RadiusRule, Spec};
 use lune_reconstruct::HullPolicy;
 
 /// A method of the experiment: a row of the method table with its
@@ -62,6 +62,12 @@ pub fn parse_algo(label: &str) -> Option<Algo> {
             [HullPolicy::Finite, HullPolicy::Infinite, HullPolicy::Clip]
                 .into_iter()
                 .map(move |h| spec.with_hull(h).unwrap_or(spec))
+        })
+        .flat_map(|spec| {
+            [
+                spec,
+                spec.with_radius_rule(RadiusRule::Thesis).unwrap_or(spec),
+            ]
         })
         .find(|spec| spec.label() == label)
         .or_else(|| label.parse().ok())
