@@ -18,7 +18,7 @@
 //!   its own triangulation included: subtract `delaunay` for the issue's
 //!   "after the triangulation") on the regime of the noisy sweep: one point
 //!   per sample moved along the normal by `U(-1, 1) * D * lfs`, with
-//!   `D * min lfs` half the mean spacing (as `examples/curve_timing.rs`).
+//!   `D * min lfs` half the mean spacing (as `perf/curve_timing.rs`).
 //!
 //! The issues' targets: CR <= 2x and CRWN <= 5x the Delaunay time; `curve`
 //! and `curve_noisy` (less its triangulation) <= 2x at 10^6 points.

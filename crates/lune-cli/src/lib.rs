@@ -2,7 +2,7 @@
 //! ([`triangulate`], [`graph`], ...). The file formats are `lune-io`'s. The binary
 //! (`src/main.rs`) only holds the argument grammar.
 //!
-//! The behaviour is fixed by `shared/CLI-CONTRACT.md`; `docs/cli.md` documents it for users.
+//! The behaviour is fixed by `docs/cli-contract.md`; `docs/cli.md` documents it for users.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 #![deny(rustdoc::broken_intra_doc_links)]

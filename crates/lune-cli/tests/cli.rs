@@ -1,4 +1,4 @@
-//! The `lune` binary against `shared/CLI-CONTRACT.md`, rule by rule, plus the Delaunay property
+//! The `lune` binary against `docs/cli-contract.md`, rule by rule, plus the Delaunay property
 //! of `lune triangulate`'s output checked with the exact-rational oracle (`lune-oracle`).
 //!
 //! Property tests respect `PROPTEST_CASES` (each case runs the binary once); long mode:

@@ -31,7 +31,7 @@
 //! Every graph is a [`Graph`]: sorted `(i < j)` edges over INPUT indices;
 //! duplicate points (IEEE-equal coordinates) are merged into their first
 //! occurrence and appear in no edge. The conventions (open or closed
-//! regions, ties) are those of `shared/CLI-CONTRACT.md`; each function's doc
+//! regions, ties) are those of `docs/cli-contract.md`; each function's doc
 //! states its own. `docs/graphs.md` has the definitions, the proofs and the
 //! references in one place.
 //!

@@ -6,7 +6,7 @@
 //! finite `f64` is an integer times a power of two), and every test is the
 //! sign of a polynomial in those integers. No floating point decides anything.
 //!
-//! Conventions shared with `lune-graphs` (and `shared/CLI-CONTRACT.md`):
+//! Conventions shared with `lune-graphs` (and `docs/cli-contract.md`):
 //! - duplicates (IEEE-equal points, so `-0 == 0`) are merged first; the first
 //!   occurrence stands for all and later copies appear in no edge;
 //! - edges are `(i, j)` with `i < j` over *input* indices, sorted, no repeats.

@@ -95,8 +95,9 @@ fn knn_each(t: &Triangulation, k: usize, f: &mut dyn FnMut(Point, &[Point])) {
     }
 }
 
-/// The smallest of `rho/2 · √2^j` (`j < steps`) whose CRWN output has the fewest vertices
-/// of degree other than 2 (an unsupervised self-consistency rule).
+/// The smallest of `rho/2 · step^j` (`j < steps`) whose CRWN output has the fewest vertices
+/// of degree other than 2 (an unsupervised self-consistency rule); a larger radius replaces
+/// the best only if its score is below `frac` times the best one.
 fn select(t: &Triangulation, steps: usize, step: f64, frac: f64) -> f64 {
     let base = rho(t, HullPolicy::Finite).unwrap_or(1.0) / 2.0;
     let mut best = (f64::INFINITY, base);
@@ -119,6 +120,9 @@ fn select(t: &Triangulation, steps: usize, step: f64, frac: f64) -> f64 {
     }
     best.1
 }
+
+/// A radius rule: the radius it picks on a triangulation.
+type Rule = Box<dyn Fn(&Triangulation) -> f64>;
 
 struct Case {
     shape: &'static str,
@@ -157,42 +161,39 @@ fn cases(half: &str) -> Vec<Case> {
 
 fn main() {
     let half = std::env::args().nth(1).unwrap_or_else(|| "tune".into());
-    let rules: Vec<(String, Box<dyn Fn(&Triangulation) -> f64>)> = {
-        let mut r: Vec<(String, Box<dyn Fn(&Triangulation) -> f64>)> = vec![(
-            "rho/2".into(),
-            Box::new(|t: &Triangulation| rho(t, HullPolicy::Finite).unwrap_or(1.0) / 2.0),
-        )];
-        for k in [0usize; 0] {
-            for c in [1.0f64, 1.5, 2.0, 3.0] {
-                r.push((
-                    format!("max(rho/2,{c}*w{k})"),
-                    Box::new(move |t: &Triangulation| {
-                        let h = rho(t, HullPolicy::Finite).unwrap_or(0.0) / 2.0;
-                        h.max(c * median_thickness(t, k))
-                    }),
-                ));
-            }
-        }
-        for (name, steps, step, frac) in [
-            ("select7", 7usize, std::f64::consts::SQRT_2, 1.0),
-            ("select7half", 7, std::f64::consts::SQRT_2, 0.5),
-            ("select7quarter", 7, std::f64::consts::SQRT_2, 0.25),
-        ] {
-            r.push((
-                name.into(),
-                Box::new(move |t: &Triangulation| select(t, steps, step, frac)),
+    let mut rules: Vec<(String, Rule)> = vec![(
+        "rho/2".into(),
+        Box::new(|t: &Triangulation| rho(t, HullPolicy::Finite).unwrap_or(1.0) / 2.0),
+    )];
+    for (name, steps, step, frac) in [
+        ("select7", 7usize, std::f64::consts::SQRT_2, 1.0),
+        ("select7half", 7, std::f64::consts::SQRT_2, 0.5),
+        ("select13q", 13, 2f64.powf(0.25), 1.0),
+    ] {
+        rules.push((
+            name.into(),
+            Box::new(move |t: &Triangulation| select(t, steps, step, frac)),
+        ));
+    }
+    for k in [4usize, 6, 8, 12] {
+        for c in [0.5f64, 0.75, 1.0, 1.5] {
+            rules.push((
+                format!("{c}*s{k}"),
+                Box::new(move |t: &Triangulation| c * median_knn(t, k)),
             ));
         }
-        for k in [4usize, 6] {
-            for c in [0.75f64, 1.0] {
-                r.push((
-                    format!("{c}*s{k}"),
-                    Box::new(move |t: &Triangulation| c * median_knn(t, k)),
-                ));
-            }
+    }
+    for k in [8usize, 16] {
+        for c in [1.0f64, 3.0] {
+            rules.push((
+                format!("max(rho/2,{c}*w{k})"),
+                Box::new(move |t: &Triangulation| {
+                    let h = rho(t, HullPolicy::Finite).unwrap_or(0.0) / 2.0;
+                    h.max(c * median_thickness(t, k))
+                }),
+            ));
         }
-        r
-    };
+    }
     let cases = cases(&half);
     // wins[rule][group]: group 0 = one point per sample, 1 = the thesis's model.
     let mut wins = vec![[0usize; 3]; rules.len()];

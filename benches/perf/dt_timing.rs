@@ -2,7 +2,7 @@
 //! for quick exploration (the criterion bench `benches/triangulation.rs` and
 //! `../shared/peerbench` are the measurements of record).
 //!
-//! `cargo run --release -p lune-delaunay --example timing -- [uniform|curve|grid|circle|gaussian] N [dc|bw|vertical]`
+//! `cargo run --release -p lune-benches --example dt_timing -- [uniform|curve|grid|circle|gaussian] N [dc|bw|vertical]`
 //! (`CHECK=1` also runs the checker).
 
 use lune_delaunay::{triangulate, Algorithm, Point};

@@ -3,7 +3,7 @@
 //! measurement).
 //!
 //! ```text
-//! cargo run --release -p lune-workbench --example cr_timing -- 1000000
+//! cargo run --release -p lune-benches --example cr_timing -- 1000000
 //! ```
 use std::time::Instant;
 

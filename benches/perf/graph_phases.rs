@@ -1,5 +1,5 @@
 //! Print the wall time of each graph on `n` uniform points (default 10^6):
-//! `cargo run --release -p lune-graphs --example phases -- 1000000`.
+//! `cargo run --release -p lune-benches --example graph_phases -- 1000000`.
 //! (A quick look; the criterion bench `benches/graphs.rs` is the measurement.)
 //! `... -- N rng` (or `emst`, `crust`: the conservative crust, `prox`:
 //! `proximity_graphs`) times one graph five times;

@@ -1,7 +1,7 @@
 //! CPU time per point of the triangulation and of the proximity graphs, from
 //! 10^3 to 4·10^6 uniform points (each size repeated until about 3·10^6
 //! points were processed; the mean is printed):
-//! `cargo run --release -p lune-graphs --example scaling -- [MAX_N]`
+//! `cargo run --release -p lune-benches --example graph_scaling -- [MAX_N]`
 //! (default 4000000). CPU time is this thread's run time from
 //! `/proc/thread-self/schedstat` (nanoseconds, Linux; 0 elsewhere), which a
 //! shared machine inflates less than wall time. Compare the ratios to the

@@ -9,9 +9,9 @@
 //! is the fairer figure on a loaded machine.
 //!
 //! ```text
-//! cargo run --release -p lune-workbench --example curve_timing -- 1000000
-//! cargo run --profile test -p lune-workbench --example curve_timing -- 1000000
-//! cargo run --release -p lune-workbench --example curve_timing -- 1000000 noisy  # curve_noisy x3
+//! cargo run --release -p lune-benches --example curve_timing -- 1000000
+//! cargo run --profile test -p lune-benches --example curve_timing -- 1000000
+//! cargo run --release -p lune-benches --example curve_timing -- 1000000 noisy  # curve_noisy x3
 //! ```
 use std::time::Instant;
 
