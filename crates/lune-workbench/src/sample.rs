@@ -514,7 +514,10 @@ impl Table {
         let k0 = self.s.partition_point(|&x| x < u0);
         let mut k = k0;
         let mut off = 0.0;
-        loop {
+        // One period visits every table entry: more cannot lower the minimum. (The loop
+        // once ran `u1 / len` periods when `u0` lay past the last entry: `lune sample circle
+        // --eps 1e10` never finished.)
+        for _ in 0..=DENSE {
             if k >= DENSE {
                 if !self.curve.is_closed() {
                     break;
@@ -527,9 +530,6 @@ impl Table {
             }
             m = m.min(self.lfs[k]);
             k += 1;
-            if k == k0 && off > 0.0 {
-                break;
-            }
         }
         m
     }
@@ -713,7 +713,8 @@ impl Prepared {
             let len = tab.length();
             let closed = tab.curve.is_closed();
             let step = |u: f64, rng: &mut Pcg64| {
-                let mut h = 2.0 * eps * tab.lfs_at(u.rem_euclid(len));
+                // A step longer than the component ends the walk anyway.
+                let mut h = (2.0 * eps * tab.lfs_at(u.rem_euclid(len))).min(len);
                 for _ in 0..3 {
                     h = h.min(2.0 * eps * tab.min_lfs(u, u + h));
                 }
@@ -1214,6 +1215,24 @@ pub(crate) fn unvisited_bound(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Issue 19 item 3: `lune sample circle --eps 1e10` never finished (the lfs minimum
+    /// walked `u1 / len` periods of the table). Every eps now ends at three points per closed
+    /// component (and the two end points and fewer steps on open ones).
+    #[test]
+    fn a_huge_eps_is_sampled_in_bounded_time() {
+        for name in Shape::smooth_closed() {
+            let p = Shape::named(name).unwrap().prepare();
+            for eps in [1e3, 1e6, 1e10, 1e300, f64::MAX] {
+                for seed in 0..3 {
+                    let s = p.adaptive(eps, 0.3, seed).unwrap();
+                    assert_eq!(s.points.len(), 3 * s.ranges.len(), "{name} {eps}");
+                }
+            }
+        }
+        let arc = Shape::named("arc").unwrap().prepare();
+        assert_eq!(arc.adaptive(1e10, 0.0, 0).unwrap().points.len(), 2);
+    }
 
     #[test]
     fn circle_lfs_is_its_radius() {
