@@ -1,0 +1,194 @@
+"""Type stubs of the `lune` extension module (src/*.rs is the implementation).
+
+Points are any (n, 2) array-like of finite numbers: a numpy array of any float
+or integer dtype and any strides, or a sequence of (x, y) pairs. Results are
+read-only numpy arrays in the input's units; indices are int64 input indices.
+"""
+
+from typing import Any, Literal, Optional, Sequence, Union
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+ArrayLike = Union[npt.ArrayLike, Sequence[Sequence[float]]]
+Points = Union[ArrayLike, "Triangulation"]
+F64 = npt.NDArray[np.float64]
+I64 = npt.NDArray[np.int64]
+
+class Error(ValueError):
+    """Bad input to lune (a bad row, shape, dtype, method, parameter)."""
+
+class Triangulation:
+    """The exact Delaunay triangulation of a point set."""
+
+    @property
+    def points(self) -> F64:
+        """(n, 2) float64: every input point, copies of duplicates included."""
+    @property
+    def triangles(self) -> I64:
+        """(t, 3) int64, counter-clockwise."""
+    @property
+    def edges(self) -> I64:
+        """(m, 2) int64, i < j, sorted."""
+    @property
+    def hull(self) -> I64:
+        """(h,) int64, counter-clockwise from the lexicographically smallest vertex."""
+    @property
+    def representative(self) -> I64:
+        """(n,) int64: the input index standing for each point."""
+    @property
+    def num_vertices(self) -> int: ...
+    @property
+    def duplicates(self) -> int: ...
+    @property
+    def algo(self) -> Literal["dc", "bw"]: ...
+    @property
+    def scale_exponent(self) -> int: ...
+    @property
+    def timings(self) -> dict[str, float]:
+        """{"convert_s", "triangulate_s"}."""
+    def __len__(self) -> int: ...
+
+class Voronoi:
+    """The Voronoi dual of a triangulation (exact combinatorics, inexact coordinates)."""
+
+    @property
+    def vertices(self) -> F64: ...
+    @property
+    def segments(self) -> I64: ...
+    @property
+    def segment_sites(self) -> I64: ...
+    @property
+    def ray_vertex(self) -> I64: ...
+    @property
+    def ray_direction(self) -> F64: ...
+    @property
+    def ray_sites(self) -> I64: ...
+    @property
+    def line_point(self) -> F64: ...
+    @property
+    def line_direction(self) -> F64: ...
+    @property
+    def line_sites(self) -> I64: ...
+    @property
+    def cell_offsets(self) -> I64: ...
+    @property
+    def cell_ring(self) -> I64: ...
+    @property
+    def triangulation(self) -> Triangulation: ...
+    def cell(self, i: int) -> I64:
+        """The cell ring of input point i (v >= 0 a vertex, v < 0 ray -1 - v)."""
+    def clip(
+        self, i: int, box: Optional[tuple[float, float, float, float]] = None
+    ) -> F64:
+        """The cell of input point i clipped to (xmin, ymin, xmax, ymax)."""
+
+class Graph:
+    """A graph or reconstruction of a point set."""
+
+    @property
+    def kind(self) -> str: ...
+    @property
+    def method(self) -> str: ...
+    @property
+    def family(self) -> Literal["graph", "reconstruction"]: ...
+    @property
+    def points(self) -> F64: ...
+    @property
+    def edges(self) -> I64: ...
+    @property
+    def new_points(self) -> bool: ...
+    @property
+    def stats(self) -> dict[str, Union[int, float]]: ...
+    @property
+    def hull(self) -> Optional[Literal["finite", "infinite", "clip"]]: ...
+    @property
+    def deleted(self) -> Optional[I64]: ...
+    @property
+    def deleted_length(self) -> Optional[F64]: ...
+    @property
+    def deleted_d_i(self) -> Optional[F64]: ...
+    @property
+    def deleted_d_j(self) -> Optional[F64]: ...
+    @property
+    def rho(self) -> Optional[float]: ...
+    @property
+    def radius(self) -> Optional[float]: ...
+    @property
+    def timings(self) -> dict[str, float]: ...
+    def __len__(self) -> int: ...
+
+class Sample:
+    """A sample of a catalogue curve with its ground truth."""
+
+    @property
+    def shape(self) -> str: ...
+    @property
+    def points(self) -> F64: ...
+    @property
+    def edges(self) -> I64: ...
+    @property
+    def lfs(self) -> F64: ...
+    @property
+    def ranges(self) -> list[tuple[int, int]]: ...
+    @property
+    def curve(self) -> list[F64]: ...
+    @property
+    def closed(self) -> list[bool]: ...
+    def __len__(self) -> int: ...
+
+def triangulate(points: ArrayLike, algo: Literal["dc", "bw"] = "dc") -> Triangulation:
+    """The exact Delaunay triangulation of points."""
+
+def voronoi(points: Points) -> Voronoi:
+    """The Voronoi diagram of points (or of a Triangulation)."""
+
+def graph(
+    points: Points,
+    kind: str,
+    *,
+    beta: Optional[float] = None,
+    hull: Optional[Literal["finite", "infinite", "clip"]] = None,
+    radius: Optional[float] = None,
+) -> Graph:
+    """Any method of the table (lune.methods()) on points."""
+
+def reconstruct(
+    points: Points,
+    method: str = "curve",
+    *,
+    hull: Optional[Literal["finite", "infinite", "clip"]] = None,
+    radius: Optional[float] = None,
+) -> Graph:
+    """A curve reconstruction: cr, crwn, curve or curve-noisy."""
+
+def methods() -> list[dict[str, Any]]:
+    """The method table: name, syntax, label, family, summary, params, new_points."""
+
+def shapes() -> list[str]:
+    """The curve catalogue of lune.sample."""
+
+def sample(
+    shape: str,
+    *,
+    eps: Optional[float] = None,
+    n: Optional[int] = None,
+    spacing: Optional[float] = None,
+    jitter: float = 0.0,
+    seed: int = 0,
+    noise: Optional[float] = None,
+    per_sample: int = 1,
+    noise_kind: Literal["normal", "disk"] = "normal",
+    outliers: int = 0,
+) -> Sample:
+    """A sample of a catalogue curve with its ground truth."""
+
+def evaluate(
+    points: ArrayLike,
+    edges: ArrayLike,
+    truth_points: ArrayLike,
+    truth_edges: ArrayLike,
+) -> dict[str, Any]:
+    """Scores a reconstruction against the truth (as `lune eval`)."""
