@@ -14,7 +14,7 @@ ROOT = Path(__file__).resolve().parents[2]
 def _find_cli():
     env = os.environ.get("LUNE")
     if env:
-        return env
+        return str(Path(env).resolve())
     target = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
     for profile in ("release", "debug"):
         p = target / profile / "lune"
