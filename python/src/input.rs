@@ -75,9 +75,22 @@ fn from_array(arr: &Bound<'_, PyUntypedArray>, what: &str) -> PyResult<Vec<Point
     if n == 0 {
         return Ok(Vec::new());
     }
+    let np = numpy(py)?;
+    // A misaligned buffer (a view at an odd byte offset) is copied aligned
+    // first: the typed views below need aligned elements.
+    let aligned;
+    let arr = if arr.is_aligned() {
+        arr
+    } else {
+        let kw = pyo3::types::PyDict::new(py);
+        kw.set_item("requirements", "A")?;
+        aligned = np
+            .call_method("require", (arr,), Some(&kw))?
+            .cast_into::<PyUntypedArray>()?;
+        &aligned
+    };
     let dtype = arr.dtype();
     let native = dtype.is_native_byteorder().unwrap_or(true);
-    let np = numpy(py)?;
     match (dtype.kind(), dtype.itemsize()) {
         (b'f', 8) if native => finite(view_f64(arr)?.as_array(), what),
         (b'f', 4) if native => {

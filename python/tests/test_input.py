@@ -45,6 +45,12 @@ def test_any_strided_layout_and_sequences():
     same(tuple(map(tuple, BASE.astype(int).tolist())))
     same([[Fraction(int(x)), np.int64(y)] for x, y in BASE])
     same(memoryview(BASE))
+    raw = np.zeros(BASE.nbytes + 1, dtype=np.uint8)
+    misaligned = np.frombuffer(raw.data, dtype=np.uint8, offset=1, count=BASE.nbytes).view(np.float64)
+    misaligned = misaligned.reshape(-1, 2)
+    assert not misaligned.flags.aligned
+    raw[1:] = BASE.view(np.uint8).ravel()
+    same(misaligned)
     ro = BASE.copy()
     ro.setflags(write=False)
     same(ro)
