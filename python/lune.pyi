@@ -1,42 +1,48 @@
 """Type stubs of the `lune` extension module (src/*.rs is the implementation).
 
-Points are any (n, 2) array-like of finite numbers: a numpy array of any float
+_Points are any (n, 2) array-like of finite numbers: a numpy array of any float
 or integer dtype and any strides, or a sequence of (x, y) pairs. Results are
 read-only numpy arrays in the input's units; indices are int64 input indices.
 """
 
-from typing import Any, Literal, Optional, Sequence, Union
+from typing import Any, Literal, Optional, Sequence, Union, final
 
 import numpy as np
 import numpy.typing as npt
 
 __version__: str
 
-ArrayLike = Union[npt.ArrayLike, Sequence[Sequence[float]]]
-Points = Union[ArrayLike, "Triangulation"]
-F64 = npt.NDArray[np.float64]
-I64 = npt.NDArray[np.int64]
+__all__ = [
+    "Error", "__version__", "Graph", "Sample", "Triangulation", "Voronoi", "evaluate", "graph",
+    "methods", "reconstruct", "sample", "shapes", "triangulate", "voronoi",
+]
+
+_ArrayLike = Union[npt.ArrayLike, Sequence[Sequence[float]]]
+_Points = Union[_ArrayLike, "Triangulation"]
+_F64 = npt.NDArray[np.float64]
+_I64 = npt.NDArray[np.int64]
 
 class Error(ValueError):
     """Bad input to lune (a bad row, shape, dtype, method, parameter)."""
 
+@final
 class Triangulation:
     """The exact Delaunay triangulation of a point set."""
 
     @property
-    def points(self) -> F64:
+    def points(self) -> _F64:
         """(n, 2) float64: every input point, copies of duplicates included."""
     @property
-    def triangles(self) -> I64:
+    def triangles(self) -> _I64:
         """(t, 3) int64, counter-clockwise."""
     @property
-    def edges(self) -> I64:
+    def edges(self) -> _I64:
         """(m, 2) int64, i < j, sorted."""
     @property
-    def hull(self) -> I64:
+    def hull(self) -> _I64:
         """(h,) int64, counter-clockwise from the lexicographically smallest vertex."""
     @property
-    def representative(self) -> I64:
+    def representative(self) -> _I64:
         """(n,) int64: the input index standing for each point."""
     @property
     def num_vertices(self) -> int: ...
@@ -51,40 +57,42 @@ class Triangulation:
         """{"convert_s", "triangulate_s"}."""
     def __len__(self) -> int: ...
 
+@final
 class Voronoi:
     """The Voronoi dual of a triangulation (exact combinatorics, inexact coordinates)."""
 
     @property
-    def vertices(self) -> F64: ...
+    def vertices(self) -> _F64: ...
     @property
-    def segments(self) -> I64: ...
+    def segments(self) -> _I64: ...
     @property
-    def segment_sites(self) -> I64: ...
+    def segment_sites(self) -> _I64: ...
     @property
-    def ray_vertex(self) -> I64: ...
+    def ray_vertex(self) -> _I64: ...
     @property
-    def ray_direction(self) -> F64: ...
+    def ray_direction(self) -> _F64: ...
     @property
-    def ray_sites(self) -> I64: ...
+    def ray_sites(self) -> _I64: ...
     @property
-    def line_point(self) -> F64: ...
+    def line_point(self) -> _F64: ...
     @property
-    def line_direction(self) -> F64: ...
+    def line_direction(self) -> _F64: ...
     @property
-    def line_sites(self) -> I64: ...
+    def line_sites(self) -> _I64: ...
     @property
-    def cell_offsets(self) -> I64: ...
+    def cell_offsets(self) -> _I64: ...
     @property
-    def cell_ring(self) -> I64: ...
+    def cell_ring(self) -> _I64: ...
     @property
     def triangulation(self) -> Triangulation: ...
-    def cell(self, i: int) -> I64:
+    def cell(self, i: int) -> _I64:
         """The cell ring of input point i (v >= 0 a vertex, v < 0 ray -1 - v)."""
     def clip(
         self, i: int, box: Optional[tuple[float, float, float, float]] = None
-    ) -> F64:
+    ) -> _F64:
         """The cell of input point i clipped to (xmin, ymin, xmax, ymax)."""
 
+@final
 class Graph:
     """A graph or reconstruction of a point set."""
 
@@ -95,9 +103,9 @@ class Graph:
     @property
     def family(self) -> Literal["graph", "reconstruction"]: ...
     @property
-    def points(self) -> F64: ...
+    def points(self) -> _F64: ...
     @property
-    def edges(self) -> I64: ...
+    def edges(self) -> _I64: ...
     @property
     def new_points(self) -> bool: ...
     @property
@@ -105,13 +113,13 @@ class Graph:
     @property
     def hull(self) -> Optional[Literal["finite", "infinite", "clip"]]: ...
     @property
-    def deleted(self) -> Optional[I64]: ...
+    def deleted(self) -> Optional[_I64]: ...
     @property
-    def deleted_length(self) -> Optional[F64]: ...
+    def deleted_length(self) -> Optional[_F64]: ...
     @property
-    def deleted_d_i(self) -> Optional[F64]: ...
+    def deleted_d_i(self) -> Optional[_F64]: ...
     @property
-    def deleted_d_j(self) -> Optional[F64]: ...
+    def deleted_d_j(self) -> Optional[_F64]: ...
     @property
     def rho(self) -> Optional[float]: ...
     @property
@@ -120,33 +128,34 @@ class Graph:
     def timings(self) -> dict[str, float]: ...
     def __len__(self) -> int: ...
 
+@final
 class Sample:
     """A sample of a catalogue curve with its ground truth."""
 
     @property
     def shape(self) -> str: ...
     @property
-    def points(self) -> F64: ...
+    def points(self) -> _F64: ...
     @property
-    def edges(self) -> I64: ...
+    def edges(self) -> _I64: ...
     @property
-    def lfs(self) -> F64: ...
+    def lfs(self) -> _F64: ...
     @property
     def ranges(self) -> list[tuple[int, int]]: ...
     @property
-    def curve(self) -> list[F64]: ...
+    def curve(self) -> list[_F64]: ...
     @property
     def closed(self) -> list[bool]: ...
     def __len__(self) -> int: ...
 
-def triangulate(points: ArrayLike, algo: Literal["dc", "bw"] = "dc") -> Triangulation:
+def triangulate(points: _ArrayLike, algo: Literal["dc", "bw"] = "dc") -> Triangulation:
     """The exact Delaunay triangulation of points."""
 
-def voronoi(points: Points) -> Voronoi:
+def voronoi(points: _Points) -> Voronoi:
     """The Voronoi diagram of points (or of a Triangulation)."""
 
 def graph(
-    points: Points,
+    points: _Points,
     kind: str,
     *,
     beta: Optional[float] = None,
@@ -156,7 +165,7 @@ def graph(
     """Any method of the table (lune.methods()) on points."""
 
 def reconstruct(
-    points: Points,
+    points: _Points,
     method: str = "curve",
     *,
     hull: Optional[Literal["finite", "infinite", "clip"]] = None,
@@ -186,9 +195,9 @@ def sample(
     """A sample of a catalogue curve with its ground truth."""
 
 def evaluate(
-    points: ArrayLike,
-    edges: ArrayLike,
-    truth_points: ArrayLike,
-    truth_edges: ArrayLike,
+    points: _ArrayLike,
+    edges: _ArrayLike,
+    truth_points: _ArrayLike,
+    truth_edges: _ArrayLike,
 ) -> dict[str, Any]:
     """Scores a reconstruction against the truth (as `lune eval`)."""

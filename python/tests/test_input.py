@@ -185,7 +185,7 @@ def test_the_interpreter_is_released_during_computation():
 def test_docstrings_show_in_help():
     for f in (lune.triangulate, lune.graph, lune.reconstruct, lune.voronoi, lune.sample,
               lune.evaluate, lune.methods):
-        assert f.__doc__ and "Args" in f.__doc__ or "Returns" in f.__doc__, f
+        assert "Returns" in f.__doc__, f
     for c in (lune.Triangulation, lune.Graph, lune.Voronoi, lune.Sample):
         assert "Attributes" in c.__doc__
     assert issubclass(lune.Error, ValueError)
