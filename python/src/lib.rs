@@ -2,7 +2,7 @@
 //! dual, every graph and reconstruction of the method table, the samplers
 //! and the metrics, over numpy arrays.
 //!
-//! Points come in as any (n, 2) array-like ([`input`]); results go out as
+//! Points come in as any (n, 2) array-like (module `input`); results go out as
 //! numpy arrays (never one Python object per point), in the input's units,
 //! with indices that are input indices (a duplicate's first occurrence stands
 //! for all its copies), exactly as the `lune` CLI writes them. The

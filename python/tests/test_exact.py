@@ -138,3 +138,34 @@ def test_rng_and_gabriel_match_their_definitions_under_ties(seed):
     assert lune.graph(pts, "rng").edges.tolist() == [list(e) for e in brute_rng(P)]
     assert lune.graph(pts, "gabriel").edges.tolist() == [list(e) for e in brute_gabriel(P)]
     check_delaunay(P, lune.triangulate(pts))
+
+
+TINY = {
+    "one": [[1.0, 2.0]],
+    "one twice": [[1.0, 2.0], [1.0, 2.0]],
+    "two": [[0, 0], [3, 1]],
+    "three collinear": [[0, 0], [1, 1], [2, 2]],
+    "collinear with copies": [[0, 0], [2, 2], [1, 1], [2, 2], [0, 0]],
+    "triangle": [[0, 0], [1, 0], [0, 1]],
+}
+
+
+@pytest.mark.parametrize("name", sorted(TINY))
+def test_every_method_on_tiny_sets_answers_or_refuses_cleanly(cli, point_file, name):
+    pts = TINY[name]
+    f = point_file(pts)
+    for m in lune.methods():
+        kind = f"{m['name']}=1.5" if "beta" in m["params"] else m["name"]
+        r = cli("graph", kind, "--format", "edges", f, check=False)
+        try:
+            g = lune.graph(pts, kind)
+        except lune.Error as e:
+            assert r.returncode == 2, (kind, str(e))
+            continue
+        assert r.returncode == 0, kind
+        assert r.stdout == "".join(f"{i} {j}\n" for i, j in g.edges.tolist()).encode(), kind
+    v = lune.voronoi(pts)
+    assert len(v.cell_offsets) == len(pts) + 1
+    for i in range(len(pts)):
+        v.clip(i)
+        v.cell(i)
