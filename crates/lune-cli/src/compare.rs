@@ -3,11 +3,15 @@
 //! One triangulation of the input feeds every panel (each graph kind is computed exactly as
 //! `lune graph KIND` computes it, through [`crate::graph::compute`]); the panels share one frame
 //! (the bounding box of the input, and of the new points of `crwn`/`curve-noisy`), so the same
-//! point is at the same place in every panel. Below the panels, a table gives for each graph its
-//! edge count, total length, number of connected components (isolated points count, duplicates
-//! do not), largest degree and build time; then the hierarchy certificate of
+//! point is at the same place in every panel. Each panel has its label in a band above the plot
+//! and a scale bar in input units below it; CR's deleted RNG edges are dashed red. Below the
+//! panels, a table gives for each graph its edge count, total length, number of connected
+//! components (isolated points count, duplicates do not) and how many of them are isolated
+//! points, largest degree and build time; then the hierarchy certificate of
 //! [`lune_graphs::hierarchy`]: which of NNG ⊆ EMST ⊆ RNG ⊆ Gabriel ⊆ Delaunay (and the
-//! beta-skeleton, Urquhart and crust inclusions) hold on this input.
+//! beta-skeleton, Urquhart and crust inclusions) hold on this input. An inclusion that only
+//! ties break (NNG ⊆ EMST, where a point has two nearest neighbours) is a grey note, not a
+//! failure; a failed theorem is red.
 //!
 //! Lengths are `f64` sums (a construction, for display); every edge decision is exact.
 
@@ -32,11 +36,12 @@ pub const DEFAULT_GRAPHS: &str = "delaunay,gabriel,rng,beta=1.7,nng,emst,crust,n
 /// Extra help for `lune compare --help`.
 pub const AFTER_HELP: &str = "\
 OUTPUT
-  svg   one picture: a panel per graph on shared axes, the table and the hierarchy below
+  svg   one picture: a panel per graph on shared axes (label above, scale bar below, CR's
+        deleted edges dashed), the table and the hierarchy below
   html  a self-contained page: the same picture, an HTML table, the certificate
   json  the same numbers for scripts: {\"n\", \"graphs\": [{\"kind\", \"edges\", \"total_length\",
-        \"components\", \"max_degree\", \"time_s\"}], \"hierarchy\": [{\"sub\", \"sup\", \"holds\",
-        \"theorem\", \"missing\"}]}
+        \"components\", \"isolated\", \"deleted\", \"max_degree\", \"time_s\"}], \"hierarchy\":
+        [{\"sub\", \"sup\", \"holds\", \"theorem\", \"explained_by_ties\", \"missing\"}]}
 
 EXAMPLES
   lune compare points.txt > compare.svg
@@ -95,6 +100,10 @@ pub struct Panel {
     pub total_length: f64,
     /// Connected components over the distinct points (isolated points count).
     pub components: usize,
+    /// Distinct points without an edge (each one of the [`Panel::components`]).
+    pub isolated: usize,
+    /// The edges the method deleted (CR's deleted RNG edges, `cr` and `crwn`), drawn dashed.
+    pub deleted: Vec<(u32, u32)>,
     /// Largest degree.
     pub max_degree: usize,
 }
@@ -110,6 +119,32 @@ pub struct InclusionRow {
     pub missing: usize,
     /// The inclusion is a theorem (a failure would be a bug), not only tie-dependent.
     pub theorem: bool,
+    /// Every missing edge is explained by ties (see `lune_graphs::Inclusion`).
+    pub explained_by_ties: bool,
+}
+
+/// How an inclusion of the certificate reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Verdict {
+    /// The inclusion holds.
+    Holds,
+    /// It does not hold here, and only ties break it (NNG ⊆ EMST): expected, a note.
+    Tie,
+    /// A theorem failed, or a failure ties do not explain: a bug.
+    Bug,
+}
+
+impl InclusionRow {
+    /// The verdict: holds, expected tie, or bug.
+    pub fn verdict(&self) -> Verdict {
+        if self.missing == 0 {
+            Verdict::Holds
+        } else if !self.theorem && self.explained_by_ties {
+            Verdict::Tie
+        } else {
+            Verdict::Bug
+        }
+    }
 }
 
 /// Every panel of a comparison and the shared facts.
@@ -158,6 +193,8 @@ pub fn compare(
             kind,
             total_length: result.graph.total_length(pts),
             components: stats.components,
+            isolated: stats.isolated,
+            deleted: result.deleted.iter().map(|d| d.edge).collect(),
             max_degree: stats.max_degree,
             edges: result.graph.edges().to_vec(),
             points: result.points,
@@ -176,6 +213,7 @@ pub fn compare(
             sup: i.sup.clone(),
             missing: i.missing.len(),
             theorem: i.theorem,
+            explained_by_ties: i.explained_by_ties,
         })
         .collect();
     Ok(Comparison {
@@ -203,25 +241,41 @@ fn frame(c: &Comparison) -> (Point, Point) {
     }
 }
 
-/// The SVG of one panel in the shared frame, with its caption if `caption`.
-pub fn panel_svg(c: &Comparison, panel: &Panel, caption: bool) -> String {
+/// The figure of a panel: the shared frame (the input's box and every panel's new points).
+fn panel_figure(c: &Comparison, n: usize) -> Figure {
     let (lo, hi) = frame(c);
+    Figure::fit_box(lo, hi, n)
+}
+
+/// The caption of a panel: its kind, edges, and deleted edges when there are some.
+fn panel_caption(panel: &Panel) -> String {
+    let mut s = format!("{}: {} edges", panel.kind, panel.edges.len());
+    if !panel.deleted.is_empty() {
+        let _ = write!(s, ", {} deleted (dashed)", panel.deleted.len());
+    }
+    s
+}
+
+/// The SVG of one panel in the shared frame, with its caption (in the title band above the
+/// plot) if `caption`, and a scale bar in input units. CR's deleted edges are dashed red.
+pub fn panel_svg(c: &Comparison, panel: &Panel, caption: bool) -> String {
     let pts: &[Point] = panel.points.as_deref().unwrap_or(&c.points);
-    let mut fig = Figure::fit_box(lo, hi, pts.len());
+    let mut fig = panel_figure(c, pts.len());
     if panel.points.is_some() {
         // The input, faintly, under the new points.
         fig.points(
             &c.points,
             &Style {
-                stroke: "#b8b8b8",
+                stroke: "#c4c4c4",
                 ..Style::POINTS.with_class("input")
             },
         );
     }
+    fig.edges(pts, panel.deleted.iter().copied(), &Style::DELETED);
     fig.edges(pts, panel.edges.iter().copied(), &Style::EDGES);
     fig.points(pts, &Style::POINTS);
     if caption {
-        fig.caption(&format!("{}: {} edges", panel.kind, panel.edges.len()));
+        fig.caption(&panel_caption(panel));
     }
     fig.finish()
 }
@@ -249,12 +303,13 @@ fn xml_escape(s: &str) -> String {
 }
 
 /// The table rows as text cells: header first.
-fn table_rows(c: &Comparison) -> Vec<[String; 6]> {
+fn table_rows(c: &Comparison) -> Vec<[String; 7]> {
     let mut rows = vec![[
         "graph".to_string(),
         "edges".into(),
         "total length".into(),
         "components".into(),
+        "of them isolated".into(),
         "max degree".into(),
         "time (ms)".into(),
     ]];
@@ -264,6 +319,7 @@ fn table_rows(c: &Comparison) -> Vec<[String; 6]> {
             p.edges.len().to_string(),
             format!("{:.6}", p.total_length),
             p.components.to_string(),
+            p.isolated.to_string(),
             p.max_degree.to_string(),
             format!("{:.3}", p.time.as_secs_f64() * 1e3),
         ]);
@@ -272,14 +328,27 @@ fn table_rows(c: &Comparison) -> Vec<[String; 6]> {
 }
 
 fn inclusion_text(i: &InclusionRow) -> String {
-    let verdict = if i.missing == 0 {
-        "holds".to_string()
-    } else if i.theorem {
-        format!("FAILS ({} edges missing: a bug, please report)", i.missing)
-    } else {
-        format!("fails by ties ({} edges)", i.missing)
-    };
-    format!("{} ⊆ {}: {}", i.sub, i.sup, verdict)
+    match i.verdict() {
+        Verdict::Holds => format!("{} ⊆ {}: holds", i.sub, i.sup),
+        Verdict::Tie => format!(
+            "note: {} ⊆ {} does not hold here, by ties ({} edges between points with two \
+             nearest neighbours; expected, not a theorem under ties)",
+            i.sub, i.sup, i.missing
+        ),
+        Verdict::Bug => format!(
+            "{} ⊆ {}: FAILS ({} edges missing: a bug, please report)",
+            i.sub, i.sup, i.missing
+        ),
+    }
+}
+
+/// The fill colour and font style of an inclusion's line: dark, a grey italic note, or red.
+fn verdict_look(v: Verdict) -> (&'static str, &'static str) {
+    match v {
+        Verdict::Holds => ("#222", "normal"),
+        Verdict::Tie => ("#666", "italic"),
+        Verdict::Bug => ("#c0392b", "normal"),
+    }
 }
 
 /// The whole comparison as one SVG picture.
@@ -287,16 +356,9 @@ pub fn render_svg(c: &Comparison, columns: usize, title: &str) -> String {
     const CELL_W: f64 = 420.0;
     const PAD: f64 = 10.0;
     let columns = columns.clamp(1, c.panels.len().max(1));
-    let (lo, hi) = frame(c);
-    let aspect = {
-        let (w, h) = (hi.x - lo.x, hi.y - lo.y);
-        if w > 0.0 && h > 0.0 && (h / w).is_finite() {
-            (h / w).clamp(0.25, 4.0)
-        } else {
-            1.0
-        }
-    };
-    let cell_h = CELL_W * aspect;
+    // Every panel has the shared frame's size (title band and scale bar included).
+    let (fw, fh) = panel_figure(c, c.points.len()).size();
+    let cell_h = CELL_W * (fh / fw).clamp(0.25, 4.0);
     let rows = c.panels.len().div_ceil(columns);
     let width = PAD + columns as f64 * (CELL_W + PAD);
     let top = 40.0;
@@ -323,18 +385,10 @@ pub fn render_svg(c: &Comparison, columns: usize, title: &str) -> String {
             "<rect x=\"{x:.1}\" y=\"{y:.1}\" width=\"{CELL_W}\" height=\"{cell_h:.1}\" \
              fill=\"none\" stroke=\"#ddd\"/>"
         );
-        out.push_str(&nest(&panel_svg(c, panel, false), x, y, CELL_W, cell_h));
-        let _ = writeln!(
-            out,
-            "<text x=\"{:.1}\" y=\"{:.1}\" font-size=\"14\" fill=\"#222\">{}: {} edges</text>",
-            x + 6.0,
-            y + 18.0,
-            xml_escape(&panel.kind.to_string()),
-            panel.edges.len()
-        );
+        out.push_str(&nest(&panel_svg(c, panel, true), x, y, CELL_W, cell_h));
     }
     let mut y = top + panels_h + 24.0;
-    let col_x = [0.0, 190.0, 270.0, 400.0, 500.0, 600.0];
+    let col_x = [0.0, 190.0, 270.0, 400.0, 500.0, 640.0, 740.0];
     let _ = writeln!(
         out,
         "<g font-family=\"monospace\" font-size=\"13\" fill=\"#222\">"
@@ -363,10 +417,12 @@ pub fn render_svg(c: &Comparison, columns: usize, title: &str) -> String {
     );
     for i in &c.hierarchy {
         y += line_h;
-        let colour = if i.missing == 0 { "#222" } else { "#c0392b" };
+        let verdict = i.verdict();
+        let (colour, style) = verdict_look(verdict);
         let _ = writeln!(
             out,
-            "<text x=\"{PAD}\" y=\"{y:.1}\" fill=\"{colour}\">{}</text>",
+            "<text class=\"{verdict:?}\" x=\"{PAD}\" y=\"{y:.1}\" fill=\"{colour}\" \
+             font-style=\"{style}\">{}</text>",
             xml_escape(&inclusion_text(i))
         );
     }
@@ -385,7 +441,7 @@ pub fn render_html(c: &Comparison, columns: usize, title: &str) -> String {
          table{{border-collapse:collapse;margin:1em 0}}\
          td,th{{border:1px solid #ccc;padding:.25em .6em;text-align:right}}\
          td:first-child,th:first-child{{text-align:left}}\
-         .fail{{color:#c0392b}} svg{{max-width:100%;height:auto}}\
+         .fail{{color:#c0392b}} .note{{color:#666;font-style:italic}} svg{{max-width:100%;height:auto}}\
          </style></head><body>\n<h1>{t}</h1>\n",
         t = xml_escape(title)
     );
@@ -401,10 +457,10 @@ pub fn render_html(c: &Comparison, columns: usize, title: &str) -> String {
     }
     out.push_str("</table>\n<h2>Hierarchy certificate</h2>\n<ul>\n");
     for i in &c.hierarchy {
-        let class = if i.missing == 0 {
-            ""
-        } else {
-            " class=\"fail\""
+        let class = match i.verdict() {
+            Verdict::Holds => "",
+            Verdict::Tie => " class=\"note\"",
+            Verdict::Bug => " class=\"fail\"",
         };
         let _ = writeln!(out, "<li{class}>{}</li>", xml_escape(&inclusion_text(i)));
     }
@@ -429,6 +485,8 @@ pub fn render_json(c: &Comparison) -> serde_json::Value {
             "edges": p.edges.len(),
             "total_length": p.total_length,
             "components": p.components,
+            "isolated": p.isolated,
+            "deleted": p.deleted.len(),
             "max_degree": p.max_degree,
             "time_s": p.time.as_secs_f64(),
             "points": p.points.as_ref().map(Vec::len),
@@ -436,6 +494,7 @@ pub fn render_json(c: &Comparison) -> serde_json::Value {
         "hierarchy": c.hierarchy.iter().map(|i| json!({
             "sub": i.sub, "sup": i.sup, "holds": i.missing == 0,
             "theorem": i.theorem, "missing": i.missing,
+            "explained_by_ties": i.explained_by_ties,
         })).collect::<Vec<_>>(),
     })
 }

@@ -20,7 +20,7 @@ use lune_predicates::Point;
 use lune_workbench::metrics::{evaluate, Evaluation};
 use lune_workbench::{Noise, NoiseKind, Sample, Shape};
 
-use crate::compare::{compare, panel_svg, render_svg, Comparison};
+use crate::compare::{compare, panel_svg, render_svg, Comparison, Verdict};
 use crate::error::CliError;
 use crate::graph::Hull;
 use crate::pipeline::{triangulate_loaded, Loaded};
@@ -100,21 +100,91 @@ fn points_text(points: &[Point]) -> String {
     s
 }
 
-/// The samples of the demo: a clean eps-sample (uniform for shapes with corners) and its
-/// noisy copy.
+/// How the clean sample was drawn, for the header.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Sampling {
+    /// A smooth shape: an eps-sample (`Prepared::adaptive`).
+    Eps(f64),
+    /// A shape with corners: `Prepared::piecewise` at `spacing` = eps × the shortest side,
+    /// every corner a sample (no eps-sample exists: the local feature size vanishes at a corner).
+    Piecewise {
+        /// The `--eps` value.
+        eps: f64,
+        /// The arc-length spacing, data units.
+        spacing: f64,
+    },
+    /// A smooth shape with a crossing (figure-eight): evenly spaced in arc length at `spacing` =
+    /// eps × the median local feature size (the crossing has none).
+    Uniform {
+        /// The `--eps` value.
+        eps: f64,
+        /// The arc-length spacing, data units.
+        spacing: f64,
+    },
+}
+
+impl Sampling {
+    /// The header's words: how the `n` samples were drawn.
+    pub fn describe(&self, n: usize) -> String {
+        match *self {
+            Sampling::Eps(eps) => format!("{n} samples, an eps-sample with eps = {eps}"),
+            Sampling::Piecewise { eps, spacing } => format!(
+                "{n} samples, piecewise uniform: spacing {spacing:.3} = {eps} x the shortest side, \
+                 every corner a sample (corners have no eps-sample)"
+            ),
+            Sampling::Uniform { eps, spacing } => format!(
+                "{n} samples, uniform in arc length: spacing {spacing:.3} = {eps} x the median \
+                 local feature size (the crossing has no eps-sample)"
+            ),
+        }
+    }
+}
+
+/// The median of the local feature size along every component (100 points each).
+fn median_lfs(p: &lune_workbench::sample::Prepared) -> f64 {
+    let mut v: Vec<f64> = (0..p.shape().components.len())
+        .flat_map(|c| (0..100).map(move |k| (c, (f64::from(k) + 0.5) / 100.0)))
+        .map(|(c, t)| p.lfs(c, t))
+        .filter(|f| f.is_finite() && *f > 0.0)
+        .collect();
+    v.sort_by(f64::total_cmp);
+    v.get(v.len() / 2).copied().unwrap_or_else(|| p.length())
+}
+
+/// The samples of the demo: a clean sample (an eps-sample of a smooth shape, a piecewise
+/// sample of a shape with corners, see [`Sampling`]) and its noisy copy.
 ///
 /// # Errors
 /// An unknown shape or a parameter the samplers refuse (usage error).
-pub fn samples(args: &DemoArgs) -> Result<(Shape, Sample, Sample), CliError> {
+pub fn samples(args: &DemoArgs) -> Result<(Shape, Sampling, Sample, Sample), CliError> {
     let shape = Shape::named(&args.shape).map_err(sample_error)?;
     let prepared = shape.prepare();
-    let clean = if shape.is_smooth() {
-        prepared.adaptive(args.eps, 0.0, args.seed)
+    let (sampling, clean) = if shape.is_smooth() {
+        (
+            Sampling::Eps(args.eps),
+            prepared.adaptive(args.eps, 0.0, args.seed),
+        )
+    } else if Shape::with_corners().contains(&shape.name.as_str()) {
+        let spacing = args.eps * prepared.shortest_piece();
+        (
+            Sampling::Piecewise {
+                eps: args.eps,
+                spacing,
+            },
+            prepared.piecewise(spacing, 0.0, args.seed),
+        )
     } else {
-        let n = (prepared.length() / (args.eps * prepared.min_lfs().max(1e-3))).ceil() as usize;
-        prepared.uniform(n.clamp(20, 2000), 0.0, args.seed)
-    }
-    .map_err(sample_error)?;
+        let spacing = args.eps * median_lfs(&prepared);
+        let n = (prepared.length() / spacing).ceil();
+        (
+            Sampling::Uniform {
+                eps: args.eps,
+                spacing,
+            },
+            prepared.uniform(n.clamp(8.0, 5000.0) as usize, 0.0, args.seed),
+        )
+    };
+    let clean = clean.map_err(sample_error)?;
     let noise = Noise {
         factor: args.noise * args.eps,
         per_sample: args.per_sample,
@@ -124,7 +194,7 @@ pub fn samples(args: &DemoArgs) -> Result<(Shape, Sample, Sample), CliError> {
     let noisy = prepared
         .noisy(&clean, &noise, args.seed.wrapping_add(1))
         .map_err(sample_error)?;
-    Ok((shape, clean, noisy))
+    Ok((shape, sampling, clean, noisy))
 }
 
 fn comparison_of(points: &[Point], graphs: &str) -> Result<Comparison, CliError> {
@@ -141,27 +211,49 @@ fn edges_usize(e: &[(u32, u32)]) -> Vec<(usize, usize)> {
     e.iter().map(|&(i, j)| (i as usize, j as usize)).collect()
 }
 
-/// Scores of each reconstruction panel against the truth: `(kind, evaluation)`.
-fn scores(c: &Comparison, truth: &Sample, kinds: &[&str]) -> Vec<(String, Evaluation)> {
+/// One scored reconstruction: its panel's kind, the evaluation against the truth, and the
+/// panel's own component counts (the table's numbers: one source for both).
+#[derive(Debug, Clone)]
+pub struct Score {
+    /// The panel's kind.
+    pub kind: String,
+    /// Edge scores and distances against the truth.
+    pub eval: Evaluation,
+    /// Connected components of the panel (isolated points count), as in the table.
+    pub components: usize,
+    /// How many of them are isolated points.
+    pub isolated: usize,
+    /// The panel's largest degree.
+    pub max_degree: usize,
+}
+
+/// Scores of each reconstruction panel against the truth.
+fn scores(c: &Comparison, truth: &Sample, kinds: &[&str]) -> Vec<Score> {
     let (curve_pts, curve_edges) = lune_workbench::metrics::curve_polyline(&truth.curve);
     c.panels
         .iter()
         .filter(|p| kinds.contains(&p.kind.to_string().as_str()))
         .map(|p| {
             let pts = p.points.as_deref().unwrap_or(&c.points);
-            let ev = if p.points.is_none() && !truth.edges.is_empty() {
+            let eval = if p.points.is_none() && !truth.edges.is_empty() {
                 evaluate(pts, &edges_usize(&p.edges), &truth.points, &truth.edges)
             } else {
                 evaluate(pts, &edges_usize(&p.edges), &curve_pts, &curve_edges)
             };
-            (p.kind.to_string(), ev)
+            Score {
+                kind: p.kind.to_string(),
+                eval,
+                components: p.components,
+                isolated: p.isolated,
+                max_degree: p.max_degree,
+            }
         })
         .collect()
 }
 
-fn score_line(kind: &str, ev: &Evaluation) -> String {
-    let mut s = format!("{kind:<20}");
-    if let Some(e) = ev.edges {
+fn score_line(sc: &Score) -> String {
+    let mut s = format!("{:<20}", sc.kind);
+    if let Some(e) = sc.eval.edges {
         let _ = write!(
             s,
             " exact match: {:<3}  precision {:.3}  recall {:.3}",
@@ -170,15 +262,85 @@ fn score_line(kind: &str, ev: &Evaluation) -> String {
             e.recall
         );
     }
-    if let Some(d) = ev.distances {
+    if let Some(d) = sc.eval.distances {
         let _ = write!(s, "  Hausdorff/diagonal {:.4}", d.hausdorff);
     }
     let _ = write!(
         s,
-        "  components {}  max degree {}",
-        ev.output.components, ev.output.max_degree
+        "  components {} ({} isolated points)  max degree {}",
+        sc.components, sc.isolated, sc.max_degree
     );
     s
+}
+
+/// The summary `lune demo` prints: the header, the table of every panel, the hierarchy
+/// verdicts and the scores.
+fn summary(
+    header: &str,
+    comparisons: [(&Comparison, &str); 2],
+    clean_scores: &[Score],
+    noisy_scores: &[Score],
+) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "lune demo: {header}");
+    let _ = writeln!(
+        out,
+        "  {:<20} {:>6} {:>12} {:>6} {:>5} {:>5} {:>9}",
+        "graph", "edges", "length", "comps", "isol", "maxd", "ms"
+    );
+    for (c, label) in comparisons {
+        let _ = writeln!(out, "  -- {label} ({} points)", c.points.len());
+        for p in &c.panels {
+            let _ = writeln!(
+                out,
+                "  {:<20} {:>6} {:>12.4} {:>6} {:>5} {:>5} {:>9.3}",
+                p.kind.to_string(),
+                p.edges.len(),
+                p.total_length,
+                p.components,
+                p.isolated,
+                p.max_degree,
+                p.time.as_secs_f64() * 1e3
+            );
+        }
+        let bugs = c
+            .hierarchy
+            .iter()
+            .filter(|i| i.verdict() == Verdict::Bug)
+            .count();
+        let ties: Vec<String> = c
+            .hierarchy
+            .iter()
+            .filter(|i| i.verdict() == Verdict::Tie)
+            .map(|i| format!("{} ⊆ {} ({} tied edges)", i.sub, i.sup, i.missing))
+            .collect();
+        let _ = writeln!(
+            out,
+            "  hierarchy: {} inclusions checked, {}",
+            c.hierarchy.len(),
+            if bugs == 0 {
+                "all theorems hold".to_string()
+            } else {
+                format!("{bugs} FAIL (a bug, please report)")
+            }
+        );
+        if !ties.is_empty() {
+            let _ = writeln!(
+                out,
+                "  note: not a theorem under ties, and broken by ties here (expected): {}",
+                ties.join(", ")
+            );
+        }
+    }
+    out.push_str("  reconstruction, clean sample against its true edges:\n");
+    for sc in clean_scores {
+        let _ = writeln!(out, "    {}", score_line(sc));
+    }
+    out.push_str("  reconstruction, noisy sample against the true curve:\n");
+    for sc in noisy_scores {
+        let _ = writeln!(out, "    {}", score_line(sc));
+    }
+    out
 }
 
 /// Runs `lune demo`.
@@ -201,7 +363,7 @@ pub fn run(args: &DemoArgs) -> Result<(), CliError> {
     if args.per_sample == 0 || args.per_sample > 100 {
         return Err(CliError::Usage("--per-sample: need 1 to 100".into()));
     }
-    let (shape, clean, noisy) = samples(args)?;
+    let (shape, sampling, clean, noisy) = samples(args)?;
     let clean_cmp = comparison_of(&clean.points, CLEAN_GRAPHS)?;
     let noisy_cmp = comparison_of(&noisy.points, NOISY_GRAPHS)?;
     let clean_scores = scores(&clean_cmp, &clean, CLEAN_SCORED);
@@ -209,10 +371,9 @@ pub fn run(args: &DemoArgs) -> Result<(), CliError> {
 
     // Build everything in memory first: nothing is half-written on an error above.
     let clean_title = format!(
-        "{}: {} samples (eps = {}), seed {}",
+        "{}: {}, seed {}",
         shape.name,
-        clean.points.len(),
-        args.eps,
+        sampling.describe(clean.points.len()),
         args.seed
     );
     let noisy_title = format!(
@@ -242,14 +403,14 @@ pub fn run(args: &DemoArgs) -> Result<(), CliError> {
     );
     html.push_str(&clean_svg);
     html.push_str("<h3>Reconstruction against the truth</h3>\n<pre>");
-    for (k, ev) in &clean_scores {
-        let _ = writeln!(html, "{}", score_line(k, ev));
+    for sc in &clean_scores {
+        let _ = writeln!(html, "{}", lune_io::svg::escape(&score_line(sc)));
     }
     html.push_str("</pre>\n<h2>Noisy sample</h2>\n");
     html.push_str(&noisy_svg);
     html.push_str("<h3>Reconstruction against the true curve</h3>\n<pre>");
-    for (k, ev) in &noisy_scores {
-        let _ = writeln!(html, "{}", score_line(k, ev));
+    for sc in &noisy_scores {
+        let _ = writeln!(html, "{}", lune_io::svg::escape(&score_line(sc)));
     }
     html.push_str("</pre>\n<p>Made by <code>lune demo</code>; run <code>lune serve</code> for the interactive page.</p>\n</body></html>\n");
 
@@ -269,47 +430,15 @@ pub fn run(args: &DemoArgs) -> Result<(), CliError> {
     }
     write_file(&out.join("index.html"), &html)?;
 
-    println!("lune demo: {clean_title}");
-    println!(
-        "  {:<20} {:>6} {:>12} {:>6} {:>5} {:>9}",
-        "graph", "edges", "length", "comps", "maxd", "ms"
+    print!(
+        "{}",
+        summary(
+            &clean_title,
+            [(&clean_cmp, "clean"), (&noisy_cmp, "noisy")],
+            &clean_scores,
+            &noisy_scores
+        )
     );
-    for (c, label) in [(&clean_cmp, "clean"), (&noisy_cmp, "noisy")] {
-        println!("  -- {label} ({} points)", c.points.len());
-        for p in &c.panels {
-            println!(
-                "  {:<20} {:>6} {:>12.4} {:>6} {:>5} {:>9.3}",
-                p.kind.to_string(),
-                p.edges.len(),
-                p.total_length,
-                p.components,
-                p.max_degree,
-                p.time.as_secs_f64() * 1e3
-            );
-        }
-        let broken: Vec<_> = c
-            .hierarchy
-            .iter()
-            .filter(|i| i.missing > 0 && i.theorem)
-            .collect();
-        println!(
-            "  hierarchy: {} inclusions checked, {}",
-            c.hierarchy.len(),
-            if broken.is_empty() {
-                "all theorems hold".to_string()
-            } else {
-                format!("{} FAIL", broken.len())
-            }
-        );
-    }
-    println!("  reconstruction, clean sample against its true edges:");
-    for (k, ev) in &clean_scores {
-        println!("    {}", score_line(k, ev));
-    }
-    println!("  reconstruction, noisy sample against the true curve:");
-    for (k, ev) in &noisy_scores {
-        println!("    {}", score_line(k, ev));
-    }
     println!("wrote {}/index.html (open it in a browser), clean.svg, noisy.svg, graphs/, clean.txt, noisy.txt, truth.txt", out.display());
     Ok(())
 }

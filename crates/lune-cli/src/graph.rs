@@ -185,16 +185,23 @@ pub fn compute(spec: &Spec, tri: &Triangulated) -> Result<Output, CliError> {
     Ok(out)
 }
 
-/// The SVG picture of a graph.
-pub fn graph_svg(kind: &Spec, points: &[Point], edges: &[(u32, u32)]) -> String {
+/// The SVG picture of a graph: its edges, the edges CR deleted dashed red (`cr`, `crwn`), the
+/// points, a caption in the title band and a scale bar in input units.
+pub fn graph_svg(
+    kind: &Spec,
+    points: &[Point],
+    edges: &[(u32, u32)],
+    deleted: &[(u32, u32)],
+) -> String {
     let mut fig = Figure::fit(points);
+    fig.edges(points, deleted.iter().copied(), &Style::DELETED);
     fig.edges(points, edges.iter().copied(), &Style::EDGES);
     fig.points(points, &Style::POINTS);
-    fig.caption(&format!(
-        "{kind}: {} points, {} edges",
-        points.len(),
-        edges.len()
-    ));
+    let mut caption = format!("{kind}: {} points, {} edges", points.len(), edges.len());
+    if !deleted.is_empty() {
+        caption += &format!(", {} deleted (dashed red)", deleted.len());
+    }
+    fig.caption(&caption);
     fig.finish()
 }
 
@@ -217,7 +224,8 @@ pub fn run(args: &GraphArgs) -> Result<(), CliError> {
         GraphFormat::Json => with_stdout(|w| write_graph_json(w, points, edges))?,
         GraphFormat::Edges => with_stdout(|w| write_edges(w, edges))?,
         GraphFormat::Svg => {
-            let svg = graph_svg(&spec, points, edges);
+            let deleted: Vec<(u32, u32)> = result.deleted.iter().map(|d| d.edge).collect();
+            let svg = graph_svg(&spec, points, edges, &deleted);
             with_stdout(|w| w.write_all(svg.as_bytes()))?
         }
         GraphFormat::None => {}
