@@ -271,7 +271,9 @@ pub fn panel_svg(c: &Comparison, panel: &Panel, caption: bool) -> String {
             },
         );
     }
-    fig.edges(pts, panel.deleted.iter().copied(), &Style::DELETED);
+    if !panel.deleted.is_empty() {
+        fig.edges(pts, panel.deleted.iter().copied(), &Style::DELETED);
+    }
     fig.edges(pts, panel.edges.iter().copied(), &Style::EDGES);
     fig.points(pts, &Style::POINTS);
     if caption {
@@ -578,6 +580,88 @@ mod tests {
         assert!((by("rng").total_length - 4.0 * 2f64.sqrt()).abs() < 1e-12);
         assert_eq!(c.distinct, 5);
         assert!(c.hierarchy.iter().all(|i| i.missing == 0 || !i.theorem));
+    }
+
+    fn comparison_of(points: Vec<Point>, kinds: &str) -> Comparison {
+        let loaded = Loaded {
+            points,
+            bytes: Vec::new(),
+            parse_time: Duration::ZERO,
+        };
+        let tri = triangulate_loaded(&loaded, Algorithm::DivideAndConquer).expect("triangulates");
+        let kinds: Vec<Spec> = kinds.split(',').map(|k| k.parse().expect("kind")).collect();
+        compare(&loaded.points, &tri, &kinds, Hull::Finite, None).expect("compares")
+    }
+
+    /// Issue 17 item 6: NNG ⊆ EMST broken by ties (a square: every point has two nearest
+    /// neighbours, NNG = 4 sides, an EMST has 3) is an expected note, not a red failure.
+    #[test]
+    fn an_inclusion_broken_by_ties_is_a_note_not_an_alarm() {
+        let square = vec![
+            Point::new(0.0, 0.0),
+            Point::new(1.0, 0.0),
+            Point::new(1.0, 1.0),
+            Point::new(0.0, 1.0),
+        ];
+        let c = comparison_of(square, "nng,emst");
+        let tie = c
+            .hierarchy
+            .iter()
+            .find(|i| i.sub == "nng" && i.sup == "emst")
+            .expect("nng ⊆ emst is checked");
+        assert_eq!((tie.missing, tie.verdict()), (1, Verdict::Tie));
+        let svg = render_svg(&c, 2, "square");
+        let cert = &svg[svg.find("hierarchy certificate").expect("certificate")..];
+        assert!(!cert.contains("#c0392b"), "no red in the certificate: {cert}");
+        let at = cert.find("class=\"Tie\"").expect("the tie's line");
+        let line = &cert[at..at + cert[at..].find("</text>").expect("end")];
+        assert!(line.contains("fill=\"#666\"") && line.contains("italic"), "{line}");
+        assert!(line.contains("note: nng ⊆ emst does not hold here, by ties"), "{line}");
+        assert!(!line.contains("fails"));
+        let html = render_html(&c, 2, "square");
+        assert!(html.contains("<li class=\"note\">note: nng ⊆ emst"));
+    }
+
+    /// Issue 17 item 6: every panel's label is in the band above its plot (no edge crosses
+    /// it), CR's deleted edges are dashed, every panel has a scale bar.
+    #[test]
+    fn panels_have_labels_above_the_plot_dashed_deleted_edges_and_a_scale_bar() {
+        // A thin ellipse: CR deletes RNG edges across it.
+        let pts: Vec<Point> = (0..30)
+            .map(|k| {
+                let t = f64::from(k) / 30.0 * std::f64::consts::TAU;
+                Point::new(4.0 * t.cos(), 0.6 * t.sin())
+            })
+            .chain([Point::new(0.0, 0.05), Point::new(0.9, -0.05)])
+            .collect();
+        let c = comparison_of(pts, "rng,cr");
+        let cr = &c.panels[1];
+        assert!(!cr.deleted.is_empty(), "CR deletes something here");
+        assert_eq!(cr.deleted.len() + cr.edges.len(), c.panels[0].edges.len());
+        let svg = panel_svg(&c, cr, true);
+        let at = svg.find("<path class=\"deleted\"").expect("a deleted layer");
+        let layer = &svg[at..at + svg[at..].find("/>").expect("end")];
+        assert!(layer.contains("stroke-dasharray"));
+        assert_eq!(layer.matches('M').count(), cr.deleted.len());
+        // The label's baseline and descenders are above the highest point drawn.
+        let t = svg.find("<text class=\"title\"").expect("label");
+        let num = |s: &str, key: &str| -> f64 {
+            let k = s.find(key).expect(key) + key.len();
+            s[k..k + s[k..].find('"').expect("end")].parse().expect("number")
+        };
+        let (baseline, size) = (num(&svg[t..], "y=\""), num(&svg[t..], "font-size=\""));
+        let top = svg
+            .split(['M', 'L'])
+            .skip(1)
+            .filter_map(|c| c.split(['"', 'h', 'Z']).next()?.split(' ').nth(1)?.parse::<f64>().ok())
+            .fold(f64::INFINITY, f64::min);
+        assert!(baseline + 0.25 * size < top - 5.0, "label at {baseline}, plot from {top}");
+        assert!(panel_caption(cr).contains("deleted (dashed)"));
+        assert!(svg.contains("<g class=\"scale-bar\""));
+        // In the comparison, each panel carries its label and bar, nested.
+        let all = render_svg(&c, 2, "t");
+        assert_eq!(all.matches("<text class=\"title\"").count(), 2);
+        assert_eq!(all.matches("<g class=\"scale-bar\"").count(), 2);
     }
 
     #[test]

@@ -492,6 +492,80 @@ mod tests {
         let _ = fs::remove_dir_all(&dir);
     }
 
+    /// Issue 17 item 6: `--shape square` drew 2000 points under "eps = 0.2"; it now takes the
+    /// piecewise sample the experiment's corner part takes, and says so.
+    #[test]
+    fn corner_shapes_get_a_readable_piecewise_sample_and_an_honest_header() {
+        let mut a = args(PathBuf::from("unused"));
+        a.shape = "square".into();
+        let (_, sampling, clean, _) = samples(&a).expect("samples");
+        // Side 2, spacing 0.2 x 2: five steps per side, the four corners among them.
+        assert_eq!(clean.points.len(), 20);
+        for c in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+            assert!(clean.points.contains(&Point::new(c.0, c.1)), "corner {c:?}");
+        }
+        let header = sampling.describe(clean.points.len());
+        assert!(header.contains("piecewise") && !header.contains("eps-sample with"), "{header}");
+        a.shape = "figure-eight".into();
+        let (_, sampling, clean, _) = samples(&a).expect("samples");
+        assert!((50..500).contains(&clean.points.len()), "{}", clean.points.len());
+        assert!(sampling.describe(clean.points.len()).contains("uniform in arc length"));
+        a.shape = "blob".into();
+        let (_, sampling, _, _) = samples(&a).expect("samples");
+        assert_eq!(sampling, Sampling::Eps(0.2));
+    }
+
+    /// Issue 17 item 6: the noisy square's CR had 214 components in the table and 185 in the
+    /// scoring block (isolated points counted in one, not the other). Both now read the panel.
+    #[test]
+    fn the_table_and_the_scoring_block_count_components_alike() {
+        let mut a = args(PathBuf::from("unused"));
+        // The default square: its conservative crust leaves 3 corners isolated.
+        a.shape = "square".into();
+        let (_, _, clean, noisy) = samples(&a).expect("samples");
+        let clean_cmp = comparison_of(&clean.points, CLEAN_GRAPHS).expect("clean");
+        let noisy_cmp = comparison_of(&noisy.points, NOISY_GRAPHS).expect("noisy");
+        let cs = scores(&clean_cmp, &clean, CLEAN_SCORED);
+        let ns = scores(&noisy_cmp, &noisy, NOISY_SCORED);
+        let text = summary(
+            "t",
+            [(&clean_cmp, "clean"), (&noisy_cmp, "noisy")],
+            &cs,
+            &ns,
+        );
+        let (tables, scored) = text
+            .split_once("  reconstruction, clean")
+            .expect("two blocks");
+        let (clean_table, noisy_table) = tables.split_once("  -- noisy").expect("two tables");
+        let (clean_scores, noisy_scores) =
+            scored.split_once("  reconstruction, noisy").expect("two score blocks");
+        let mut isolated_seen = false;
+        for (table, block) in [(clean_table, clean_scores), (noisy_table, noisy_scores)] {
+            for line in block.lines().filter(|l| l.contains("components ")) {
+                let kind = line.split_whitespace().next().expect("kind");
+                let after = &line[line.find("components ").expect("components") + 11..];
+                let mut it = after.split(|c: char| !c.is_ascii_digit()).filter(|t| !t.is_empty());
+                let (comps, isol): (usize, usize) = (
+                    it.next().expect("n").parse().expect("n"),
+                    it.next().expect("isolated").parse().expect("isolated"),
+                );
+                let row: Vec<&str> = table
+                    .lines()
+                    .find(|l| l.split_whitespace().next() == Some(kind))
+                    .expect("the kind's table row")
+                    .split_whitespace()
+                    .collect();
+                assert_eq!(
+                    (row[3].parse::<usize>().ok(), row[4].parse::<usize>().ok()),
+                    (Some(comps), Some(isol)),
+                    "{kind}: table {row:?}, scores {line}"
+                );
+                isolated_seen |= isol > 0;
+            }
+        }
+        assert!(isolated_seen, "the case where the two counts used to differ:\n{text}");
+    }
+
     #[test]
     fn bad_parameters_are_usage_errors() {
         let mut a = args(std::env::temp_dir().join("lune-demo-never-written"));

@@ -5,32 +5,43 @@
 //! set for algorithms on the input points; topological success for CRWN, see the library):
 //! 1. the synthetic sweep: shapes × `--eps` × `--noise` × algorithms × `--seeds` seeds
 //!    (adaptive samples with jitter 0.3; noise along the normal, one point per sample) →
-//!    `synthetic.csv`, `synthetic.md`, `synthetic.svg` (success rate against eps);
+//!    `synthetic.csv`, `synthetic.md`, `synthetic.svg` (exact-match rate against eps, one small
+//!    plot per method on the input points) and `synthetic-topological.svg` (the same for the
+//!    methods scored topologically);
 //! 2. the noisy sweep: the same shapes at `--noisy-eps` with each `--noisy` level → `noisy.csv`,
-//!    `noisy.md` (skipped with `--noisy none`);
+//!    `noisy.md`, `noisy.svg`, `noisy-topological.svg` (against the noise level; skipped with
+//!    `--noisy none`);
 //! 3. the shapes with corners (square, star, the open zigzag) at each `--corners` spacing
 //!    (a fraction of the shortest side; piecewise samples, every corner sampled) → `corners.csv`,
-//!    `corners.md` (skipped with `--corners none`);
+//!    `corners.md`, `corners.svg`, `corners-topological.svg` (skipped with `--corners none`);
 //! 4. thesis-style noise: the smooth shapes at `--noisy-eps`, `--per-sample` points per sample
 //!    uniform in the disk of radius `--thesis-noise` × lfs → `thesis-noise.csv`,
 //!    `thesis-noise.md` (skipped with `--thesis-noise none`);
-//! 5. every `.ply` file under `--data` (recursively, sorted by path; default
-//!    `../shared/curve-data/with-truth` when that folder exists; `--data none` skips it) →
-//!    `curve-data.csv`, `curve-data.md`, `curve-data.svg`;
+//! 5. every `.ply` file under `--data` (recursively, sorted by path) → `curve-data.csv`,
+//!    `curve-data.md`, `curve-data.svg`, `curve-data-topological.svg`. Without `--data`, the
+//!    folder is `$LUNE_CURVE_DATA` if set, else the first that exists of
+//!    `../shared/curve-data/with-truth` (from the current folder), the repository's
+//!    `shared/curve-data/with-truth` (as found when lune was built, then beside the
+//!    executable's `target/`); when none does, stderr says that the part is skipped and
+//!    what was tried. `--data none` skips it (and says so);
 //! 6. `noisy-summary.md`: median Hausdorff / diagonal, median components and the instances more
 //!    than 10% worse than `crwn-finite`, for the noisy parts (`experiment::noisy_summary`).
 //!
-//! The tables are printed on stdout. Timings in the CSV (`time_s`) vary between runs; every other
-//! column is deterministic.
+//! The tables are printed on stdout, nothing else. On stderr: the progress of each part (a bar
+//! on a terminal, else a plain line at every tenth; none with `--quiet`), which curve-data
+//! folder is read or why that part is skipped, and the folder and files written. Timings in
+//! the CSV (`time_s`) vary between runs; every other column is deterministic.
 
 use std::fs;
 use std::path::{Path, PathBuf};
 
 use clap::Args;
+use std::io::IsTerminal as _;
+use std::time::Instant;
+
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use lune_workbench::experiment::{
-    csv, markdown_table, noisy_summary, parse_algo, run_files, run_synthetic, svg_chart, Config,
-    Row,
+    charts, csv, markdown_table, noisy_summary, parse_algo, run_files, run_synthetic, Config, Row,
 };
 use lune_workbench::{NoiseKind, Shape};
 
@@ -40,18 +51,33 @@ const REFERENCE: &str = "crwn-finite";
 use crate::error::CliError;
 use crate::pipeline::{warn, with_stdout};
 
-/// The default `--data` folder, relative to the current directory.
+/// The first default `--data` folder, relative to the current directory.
 pub const DEFAULT_DATA: &str = "../shared/curve-data/with-truth";
+/// The environment variable that names the curve-data folder when `--data` is not given.
+pub const DATA_ENV: &str = "LUNE_CURVE_DATA";
+/// The repository's curve-data folder as found when lune was built.
+const BUILT_DATA: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../../../shared/curve-data/with-truth"
+);
 
 /// Extra help for `lune experiment --help`.
 pub const AFTER_HELP: &str = "\
 WHAT IT WRITES (into --out)
-  synthetic.csv synthetic.md synthetic.svg   shapes x eps x noise x algorithms x seeds
-  noisy.csv noisy.md                         shapes at --noisy-eps x --noisy levels
-  corners.csv corners.md                     square, star, zigzag x --corners spacings
-  thesis-noise.csv thesis-noise.md           shapes at --noisy-eps, --per-sample points in a disk
-  curve-data.csv curve-data.md curve-data.svg  every .ply under --data
-  noisy-summary.md                           medians and worse-than-crwn counts, noisy parts
+  synthetic.csv .md .svg -topological.svg   shapes x eps x noise x algorithms x seeds
+  noisy.csv .md .svg -topological.svg       shapes at --noisy-eps x --noisy levels
+  corners.csv .md .svg -topological.svg     square, star, zigzag x --corners spacings
+  thesis-noise.csv .md                      shapes at --noisy-eps, --per-sample points in a disk
+  curve-data.csv .md .svg -topological.svg  every .ply under --data
+  noisy-summary.md                          medians and worse-than-crwn counts, noisy parts
+  Tables: success rate, mean F1 (outputs on the input points only), median Hausdorff /
+  diagonal. Charts: one small plot per method; X.svg exact match, X-topological.svg the
+  methods scored topologically (new points, or no edge truth).
+
+CURVE DATA (without --data)
+  $LUNE_CURVE_DATA, else the first folder that exists of ../shared/curve-data/with-truth
+  (from the current folder), the repository's shared/curve-data/with-truth; if none, stderr
+  says the part is skipped and what was tried
 
 ALGORITHMS (--algos; default: cr-finite cr-infinite cr-clip crwn-finite crust nn-crust
   cons-crust rng gabriel curve curve-noisy)
@@ -100,10 +126,11 @@ pub struct ExperimentArgs {
     /// Points per sample of the thesis-style noise sweep.
     #[arg(long, default_value_t = 3)]
     pub per_sample: usize,
-    /// Folder of PLY files with truth, or `none` (default ../shared/curve-data/with-truth if it exists).
+    /// Folder of PLY files with truth, or `none` (default: $LUNE_CURVE_DATA, else the
+    /// repository's shared/curve-data/with-truth, see below).
     #[arg(long)]
     pub data: Option<String>,
-    /// No progress bar.
+    /// No progress on stderr (the notes on the curve-data folder and the files written stay).
     #[arg(long)]
     pub quiet: bool,
 }
@@ -175,20 +202,71 @@ pub fn algo_names() -> Vec<String> {
     lune_workbench::experiment::algo_labels()
 }
 
-fn bar(quiet: bool, message: &'static str) -> ProgressBar {
-    let target = if quiet {
-        ProgressDrawTarget::hidden()
-    } else {
-        ProgressDrawTarget::stderr()
-    };
-    let pb = ProgressBar::with_draw_target(Some(0), target);
-    if let Ok(style) =
-        ProgressStyle::with_template("{msg:>10} [{bar:40}] {pos}/{len} {elapsed_precise} eta {eta}")
-    {
-        pb.set_style(style.progress_chars("=> "));
+/// How a part's progress is shown on stderr.
+enum Progress {
+    /// `--quiet`.
+    Hidden,
+    /// A terminal: an indicatif bar, cleared at the end.
+    Bar(ProgressBar),
+    /// Not a terminal (a log, CI): a plain line at every tenth of the part.
+    Lines {
+        part: &'static str,
+        start: Instant,
+        shown: usize,
+    },
+}
+
+impl Progress {
+    fn new(quiet: bool, part: &'static str) -> Progress {
+        if quiet {
+            return Progress::Hidden;
+        }
+        if !std::io::stderr().is_terminal() {
+            return Progress::Lines {
+                part,
+                start: Instant::now(),
+                shown: 0,
+            };
+        }
+        let pb = ProgressBar::with_draw_target(Some(0), ProgressDrawTarget::stderr());
+        if let Ok(style) = ProgressStyle::with_template(
+            "{msg:>10} [{bar:40}] {pos}/{len} {elapsed_precise} eta {eta}",
+        ) {
+            pb.set_style(style.progress_chars("=> "));
+        }
+        pb.set_message(part);
+        Progress::Bar(pb)
     }
-    pb.set_message(message);
-    pb
+
+    fn update(&mut self, done: usize, total: usize) {
+        match self {
+            Progress::Hidden => {}
+            Progress::Bar(pb) => {
+                pb.set_length(total as u64);
+                pb.set_position(done as u64);
+            }
+            Progress::Lines { part, start, shown } => {
+                let tenth = (done * 10).checked_div(total).unwrap_or(10);
+                if tenth > *shown || done == total {
+                    if *shown == 10 {
+                        return;
+                    }
+                    *shown = tenth.min(10);
+                    warn(&format!(
+                        "experiment: {part} {done}/{total} ({}%), {:.1} s",
+                        (done * 100).checked_div(total).unwrap_or(100),
+                        start.elapsed().as_secs_f64()
+                    ));
+                }
+            }
+        }
+    }
+
+    fn finish(self) {
+        if let Progress::Bar(pb) = self {
+            pb.finish_and_clear();
+        }
+    }
 }
 
 fn run_bar<T>(
@@ -196,14 +274,74 @@ fn run_bar<T>(
     message: &'static str,
     f: impl FnOnce(&mut dyn FnMut(usize, usize)) -> T,
 ) -> T {
-    let pb = bar(quiet, message);
-    let mut progress = |done: usize, total: usize| {
-        pb.set_length(total as u64);
-        pb.set_position(done as u64);
-    };
-    let r = f(&mut progress);
-    pb.finish_and_clear();
+    let mut progress = Progress::new(quiet, message);
+    let r = f(&mut |done: usize, total: usize| progress.update(done, total));
+    progress.finish();
     r
+}
+
+/// Where the curve-data part reads from: a folder, or why it is skipped.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum DataSource {
+    /// Read every `.ply` under this folder.
+    Folder(PathBuf),
+    /// Skipped; the reason, for stderr.
+    Skipped(String),
+}
+
+/// The default curve-data folders, in the order they are tried: relative to the current
+/// folder, the repository's as found at build time, and beside the executable's `target/`.
+pub fn default_data_candidates() -> Vec<PathBuf> {
+    let mut v = vec![PathBuf::from(DEFAULT_DATA), PathBuf::from(BUILT_DATA)];
+    // target/{debug,release}/lune → the repository → its sibling shared/.
+    if let Some(repo) = std::env::current_exe()
+        .ok()
+        .and_then(|e| e.parent()?.parent()?.parent().map(Path::to_path_buf))
+    {
+        v.push(repo.join("../shared/curve-data/with-truth"));
+    }
+    v
+}
+
+/// The curve-data source: `--data` if given, else `$LUNE_CURVE_DATA` (`env`), else the first
+/// of `candidates` that is a folder.
+///
+/// # Errors
+/// A usage error when `--data` or the variable names something that is not a folder.
+pub fn data_source(
+    arg: Option<&str>,
+    env: Option<&str>,
+    candidates: &[PathBuf],
+) -> Result<DataSource, CliError> {
+    let given = |d: &str, what: &str| -> Result<DataSource, CliError> {
+        if d == "none" {
+            return Ok(DataSource::Skipped(format!("{what} none")));
+        }
+        let p = PathBuf::from(d);
+        if p.is_dir() {
+            Ok(DataSource::Folder(p))
+        } else {
+            Err(usage(format!("{what} {d}: not a folder")))
+        }
+    };
+    if let Some(d) = arg {
+        return given(d, "--data");
+    }
+    if let Some(d) = env.filter(|d| !d.is_empty()) {
+        return given(d, &format!("{DATA_ENV}="));
+    }
+    match candidates.iter().find(|p| p.is_dir()) {
+        // The shortest spelling of the folder for the messages (`a/b/../c` → `a/c`).
+        Some(p) => Ok(DataSource::Folder(fs::canonicalize(p).unwrap_or_else(|_| p.clone()))),
+        None => Ok(DataSource::Skipped(format!(
+            "no curve-data folder found (tried {}); give --data DIR or set {DATA_ENV}",
+            candidates
+                .iter()
+                .map(|p| p.display().to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ))),
+    }
 }
 
 fn ply_files(dir: &Path, out: &mut Vec<PathBuf>) -> std::io::Result<()> {
@@ -233,12 +371,20 @@ fn write_set(
     stem: &str,
     rows: &[Row],
     chart: Option<&str>,
+    written: &mut Vec<String>,
 ) -> Result<String, CliError> {
-    write(dir, &format!("{stem}.csv"), &csv(rows))?;
+    let mut put = |name: String, text: &str| -> Result<(), CliError> {
+        write(dir, &name, text)?;
+        written.push(name);
+        Ok(())
+    };
+    put(format!("{stem}.csv"), &csv(rows))?;
     let table = markdown_table(rows);
-    write(dir, &format!("{stem}.md"), &table)?;
-    if let Some(title) = chart {
-        write(dir, &format!("{stem}.svg"), &svg_chart(rows, title))?;
+    put(format!("{stem}.md"), &table)?;
+    if let Some(what) = chart {
+        for c in charts(rows, what) {
+            put(format!("{stem}{}.svg", c.suffix), &c.svg)?;
+        }
     }
     Ok(table)
 }
@@ -278,22 +424,35 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
     if !(1..=100).contains(&args.per_sample) {
         return Err(usage("--per-sample: need 1 to 100"));
     }
-    let data: Option<PathBuf> = match args.data.as_deref() {
-        Some("none") => None,
-        Some(d) => {
-            let p = PathBuf::from(d);
-            if !p.is_dir() {
-                return Err(usage(format!("--data {d}: not a folder")));
-            }
-            Some(p)
+    let env = std::env::var(DATA_ENV).ok();
+    let data = match data_source(
+        args.data.as_deref(),
+        env.as_deref(),
+        &default_data_candidates(),
+    )? {
+        DataSource::Folder(p) => Some(p),
+        DataSource::Skipped(why) => {
+            warn(&format!("experiment: the curve-data part is skipped: {why}"));
+            None
         }
-        None => Some(PathBuf::from(DEFAULT_DATA)).filter(|p| p.is_dir()),
     };
     let mut files = Vec::new();
     if let Some(d) = &data {
         let mut paths = Vec::new();
         ply_files(d, &mut paths).map_err(|e| usage(format!("--data {}: {e}", d.display())))?;
         paths.sort();
+        if paths.is_empty() {
+            warn(&format!(
+                "experiment: the curve-data part is skipped: no .ply file under {}",
+                d.display()
+            ));
+        } else {
+            warn(&format!(
+                "experiment: curve-data: {} .ply files under {}",
+                paths.len(),
+                d.display()
+            ));
+        }
         for p in paths {
             let text = fs::read_to_string(&p)
                 .map_err(|e| usage(format!("cannot read {}: {e}", p.display())))?;
@@ -308,6 +467,7 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
     })?;
 
     let mut report = String::new();
+    let mut written = Vec::new();
     let mut summary = String::from(
         "Median Hausdorff distance / bbox diagonal (H), median output components (comp), and\n\
          instances more than 10% worse than crwn-finite (worse), per noise level.\n\n",
@@ -317,7 +477,8 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
         &args.out,
         "synthetic",
         &rows,
-        Some("Exact reconstructions, synthetic smooth curves"),
+        Some("Synthetic smooth curves"),
+        &mut written,
     )?;
     report += &format!("## synthetic ({} runs)\n\n{table}\n", rows.len());
 
@@ -328,7 +489,13 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
             ..config.clone()
         };
         let rows = run_bar(args.quiet, "noisy", |p| run_synthetic(&noisy, p)).map_err(usage)?;
-        let table = write_set(&args.out, "noisy", &rows, None)?;
+        let table = write_set(
+            &args.out,
+            "noisy",
+            &rows,
+            Some("Synthetic curves with normal noise"),
+            &mut written,
+        )?;
         report += &format!("## noisy ({} runs)\n\n{table}\n", rows.len());
         summary += "## Synthetic, normal noise, one point per sample (noisy.csv)\n\n";
         summary += &noisy_summary(&rows, REFERENCE);
@@ -345,7 +512,13 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
             ..config.clone()
         };
         let rows = run_bar(args.quiet, "corners", |p| run_synthetic(&corners, p)).map_err(usage)?;
-        let table = write_set(&args.out, "corners", &rows, None)?;
+        let table = write_set(
+            &args.out,
+            "corners",
+            &rows,
+            Some("Shapes with corners"),
+            &mut written,
+        )?;
         report += &format!("## corners ({} runs)\n\n{table}\n", rows.len());
     }
 
@@ -358,7 +531,7 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
             ..config.clone()
         };
         let rows = run_bar(args.quiet, "thesis", |p| run_synthetic(&thesis, p)).map_err(usage)?;
-        let table = write_set(&args.out, "thesis-noise", &rows, None)?;
+        let table = write_set(&args.out, "thesis-noise", &rows, None, &mut written)?;
         report += &format!("## thesis-noise ({} runs)\n\n{table}\n", rows.len());
         summary += &format!(
             "\n## Synthetic, thesis noise: {} points per sample in the disk of radius {d} lfs (thesis-noise.csv)\n\n",
@@ -378,7 +551,8 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
             &args.out,
             "curve-data",
             &rows,
-            Some("Exact reconstructions, curve-data (clean)"),
+            Some("curve-data (clean files)"),
+            &mut written,
         )?;
         report += &format!("## curve-data ({} runs)\n\n{table}\n", rows.len());
         if rows.iter().any(|r| r.noise > 0.0) {
@@ -387,5 +561,13 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
         }
     }
     write(&args.out, "noisy-summary.md", &summary)?;
-    with_stdout(|w| w.write_all(report.as_bytes()))
+    written.push("noisy-summary.md".into());
+    with_stdout(|w| w.write_all(report.as_bytes()))?;
+    warn(&format!(
+        "experiment: wrote {} files into {}/: {}",
+        written.len(),
+        args.out.display(),
+        written.join(" ")
+    ));
+    Ok(())
 }

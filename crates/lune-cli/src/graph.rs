@@ -194,7 +194,9 @@ pub fn graph_svg(
     deleted: &[(u32, u32)],
 ) -> String {
     let mut fig = Figure::fit(points);
-    fig.edges(points, deleted.iter().copied(), &Style::DELETED);
+    if !deleted.is_empty() {
+        fig.edges(points, deleted.iter().copied(), &Style::DELETED);
+    }
     fig.edges(points, edges.iter().copied(), &Style::EDGES);
     fig.points(points, &Style::POINTS);
     let mut caption = format!("{kind}: {} points, {} edges", points.len(), edges.len());

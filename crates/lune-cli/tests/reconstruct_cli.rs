@@ -390,10 +390,14 @@ fn tiny_experiment_writes_csv_table_and_chart() {
             "--shapes",
             "circle",
             "--eps",
-            "0.2",
+            "0.2,0.4",
             "--algos",
             "cr-finite,rng,crwn-finite",
             "--noisy",
+            "none",
+            "--corners",
+            "none",
+            "--thesis-noise",
             "none",
             "--data",
             "none",
@@ -405,8 +409,8 @@ fn tiny_experiment_writes_csv_table_and_chart() {
     let svg = std::fs::read_to_string(out.join("synthetic.svg")).unwrap();
     assert_eq!(
         csv.lines().count(),
-        1 + 3,
-        "header and one row per algorithm:\n{csv}"
+        1 + 2 * 3,
+        "header and one row per algorithm and eps:\n{csv}"
     );
     assert!(csv
         .lines()
@@ -416,13 +420,90 @@ fn tiny_experiment_writes_csv_table_and_chart() {
     assert!(csv.contains(",cr-finite,") && csv.contains(",rng,") && csv.contains(",crwn-finite,"));
     assert!(table.contains(md.trim()), "stdout prints the table");
     assert!(svg.starts_with("<svg") || svg.starts_with("<?xml"));
+    assert!(svg.contains("class=\"x-label\"") && svg.contains("class=\"y-label\""));
+    // One question per chart: crwn-finite (new points) has its own, topological one.
+    let topo = std::fs::read_to_string(out.join("synthetic-topological.svg")).unwrap();
+    assert!(topo.contains(">crwn-finite<") && !svg.contains(">crwn-finite<"));
     assert!(!out.join("noisy.csv").exists() && !out.join("curve-data.csv").exists());
-    // Progress goes to stderr only, and not at all when stderr is not a terminal.
+    // Issue 17 item 4: stdout holds the tables only; stderr (not a terminal here) has the
+    // progress as plain lines, why the curve-data part is skipped, and what was written where.
+    assert!(table.starts_with("## synthetic"), "{table}");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("experiment: synthetic 2/2 (100%)"), "{err}");
     assert!(
-        o.stderr.is_empty(),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
+        err.contains("the curve-data part is skipped: --data none"),
+        "{err}"
     );
+    assert!(
+        err.contains(&format!("wrote 5 files into {}/", out.display()))
+            && err.contains("synthetic.csv synthetic.md synthetic.svg synthetic-topological.svg"),
+        "{err}"
+    );
+    // --quiet: the notes stay, the progress goes.
+    let o = lune_in(
+        &d,
+        &[
+            "experiment", "--out", path(&out), "--seeds", "1", "--shapes", "circle", "--eps",
+            "0.2", "--algos", "rng", "--noisy", "none", "--corners", "none", "--thesis-noise",
+            "none", "--data", "none", "--quiet",
+        ],
+    );
+    ok(&o);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!err.contains("1/1") && err.contains("skipped") && err.contains("wrote"), "{err}");
+}
+
+/// Issue 17 item 4: without --data, the curve-data part no longer depends on the current
+/// folder: from a folder far from the repository it reads the repository's
+/// shared/curve-data/with-truth (found at build time), or says on stderr that it skipped the
+/// part and what it tried; LUNE_CURVE_DATA names another folder, and a wrong one is refused.
+#[test]
+fn experiment_finds_the_curve_data_from_any_folder_or_says_why_not() {
+    let d = dir("experiment-anywhere");
+    let out = d.join("out");
+    let args = [
+        "experiment", "--out", path(&out), "--seeds", "1", "--shapes", "circle", "--eps", "0.2",
+        "--algos", "cr-finite", "--noisy", "none", "--corners", "none", "--thesis-noise",
+        "none", "--quiet",
+    ];
+    let run = |env: Option<&str>| {
+        let mut c = Command::new(LUNE);
+        c.args(args).current_dir(&d).stdin(Stdio::null());
+        match env {
+            Some(v) => c.env("LUNE_CURVE_DATA", v),
+            None => c.env_remove("LUNE_CURVE_DATA"),
+        };
+        c.output().expect("run lune")
+    };
+    let o = run(None);
+    let table = ok(&o);
+    let err = String::from_utf8_lossy(&o.stderr);
+    let shared = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/curve-data/with-truth");
+    if shared.is_dir() {
+        assert!(out.join("curve-data.csv").exists(), "{err}");
+        assert!(table.contains("## curve-data"));
+        assert!(err.contains(".ply files under"), "{err}");
+    } else {
+        assert!(!out.join("curve-data.csv").exists());
+        assert!(err.contains("the curve-data part is skipped: no curve-data folder found (tried"), "{err}");
+    }
+    // LUNE_CURVE_DATA: a folder of one PLY file.
+    let data = d.join("data");
+    std::fs::create_dir_all(&data).unwrap();
+    let ply = ok(&lune(&["sample", "circle", "--eps", "0.2", "--format", "ply"]));
+    std::fs::write(data.join("circ_eps0.2.ply"), ply).unwrap();
+    let _ = std::fs::remove_dir_all(&out);
+    let o = run(Some(path(&data)));
+    ok(&o);
+    let csv = std::fs::read_to_string(out.join("curve-data.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 2, "{csv}");
+    assert!(String::from_utf8_lossy(&o.stderr).contains("1 .ply files under"));
+    // A variable naming no folder: exit 2, nothing written.
+    let _ = std::fs::remove_dir_all(&out);
+    let o = run(Some("/nonexistent/lune-curve-data"));
+    assert_eq!(o.status.code(), Some(2));
+    assert!(o.stdout.is_empty() && !out.exists());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("LUNE_CURVE_DATA"));
 }
 
 #[test]
@@ -463,7 +544,8 @@ fn experiment_reads_ply_files_under_data() {
         row.starts_with("circ_eps0.2,0.2,0,0,cr-finite,16,true,true"),
         "{row}"
     );
-    assert!(out.join("curve-data.svg").exists() && out.join("curve-data.md").exists());
+    // One eps level, one noise level: a table, and no chart (a chart needs an axis).
+    assert!(out.join("curve-data.md").exists() && !out.join("curve-data.svg").exists());
     let noisy = std::fs::read_to_string(out.join("noisy.csv")).unwrap();
     assert!(noisy
         .lines()
@@ -491,4 +573,40 @@ fn bad_experiment_options_exit_2_before_writing() {
         expect_usage_error(&a);
         assert!(!out.exists(), "{bad:?} created the output folder");
     }
+}
+
+/// Issue 17 item 6: `lune graph cr --format svg` draws the RNG edges CR deleted, dashed, with
+/// the caption in a band above the drawing and a scale bar below it.
+#[test]
+fn graph_cr_svg_draws_the_deleted_edges_dashed() {
+    let d = dir("cr-svg");
+    let pts = save(
+        &d,
+        "spiral.txt",
+        &lune(&["sample", "spiral", "--eps", "0.5"]),
+    );
+    let count = |kind: &str| {
+        ok(&lune(&["graph", kind, "--format", "edges", path(&pts)]))
+            .lines()
+            .count()
+    };
+    let (rng, cr) = (count("rng"), count("cr"));
+    assert!(rng > cr, "CR deletes RNG edges on this spiral ({rng} vs {cr})");
+    let svg = ok(&lune(&["graph", "cr", "--format", "svg", path(&pts)]));
+    let layer = |class: &str| {
+        let at = svg
+            .find(&format!("<path class=\"{class}\""))
+            .unwrap_or_else(|| panic!("no {class} layer"));
+        svg[at..at + svg[at..].find("/>").expect("end")].to_string()
+    };
+    let deleted = layer("deleted");
+    assert!(deleted.contains("stroke-dasharray"), "{deleted}");
+    assert_eq!(deleted.matches('M').count(), rng - cr);
+    assert_eq!(layer("edges").matches('M').count(), cr);
+    assert!(!layer("edges").contains("stroke-dasharray"));
+    assert!(svg.contains(&format!("{} deleted (dashed red)", rng - cr)));
+    assert!(svg.contains("<g class=\"scale-bar\""));
+    // Other kinds have nothing deleted, and no such layer.
+    let rng_svg = ok(&lune(&["graph", "rng", "--format", "svg", path(&pts)]));
+    assert!(!rng_svg.contains("class=\"deleted\"") && rng_svg.contains("class=\"scale-bar\""));
 }

@@ -454,6 +454,9 @@ fn number(v: f64) -> String {
 pub struct Series {
     /// The legend's name.
     pub name: String,
+    /// Its colour and marker: [`series_look`]`(look)` (give a method the same `look` in every
+    /// chart).
+    pub look: usize,
     /// The points, in drawing order.
     pub points: Vec<(f64, f64)>,
 }
@@ -571,7 +574,7 @@ impl Plot {
     }
 
     /// Series `k`'s line, in its colour with its markers, or grey and thin as context.
-    fn line(&self, s: &mut String, k: usize, series: &Series, context: bool) {
+    fn line(&self, s: &mut String, series: &Series, context: bool) {
         let pts: Vec<String> = series
             .points
             .iter()
@@ -585,6 +588,7 @@ impl Plot {
             );
             return;
         }
+        let k = series.look;
         let (colour, _) = series_look(k);
         let dash = if k >= PALETTE.len() {
             " stroke-dasharray=\"6 3\""
@@ -635,10 +639,11 @@ pub fn line_chart(c: &Chart<'_>) -> String {
     let mut s = chart_head(w, h, c.title);
     plot.axes(&mut s, c.x_ticks, true, true);
     axis_labels(&mut s, c, ml + plot.w / 2.0, h - 10.0, mt + plot.h / 2.0);
-    for (k, series) in c.series.iter().enumerate() {
-        plot.line(&mut s, k, series, false);
+    for (row, series) in c.series.iter().enumerate() {
+        plot.line(&mut s, series, false);
+        let k = series.look;
         let (colour, _) = series_look(k);
-        let ly = mt + 8.0 + 20.0 * k as f64;
+        let ly = mt + 8.0 + 20.0 * row as f64;
         let lx = w - mr + 12.0;
         let dash = if k >= PALETTE.len() {
             " stroke-dasharray=\"6 3\""
@@ -681,16 +686,16 @@ pub fn small_multiples(c: &Chart<'_>, columns: usize) -> String {
         plot.axes(&mut s, c.x_ticks, col == 0, true);
         for (j, other) in c.series.iter().enumerate() {
             if j != k {
-                plot.line(&mut s, j, other, true);
+                plot.line(&mut s, other, true);
             }
         }
-        plot.line(&mut s, k, series, false);
-        let (colour, _) = series_look(k);
+        plot.line(&mut s, series, false);
+        let (colour, _) = series_look(series.look);
         let _ = writeln!(
             s,
             "{}<text class=\"panel-title\" x=\"{:.1}\" y=\"{:.1}\" fill=\"{colour}\" \
              font-weight=\"bold\">{}</text></g>",
-            marker(k, x0 + 6.0, y0 - 9.0),
+            marker(series.look, x0 + 6.0, y0 - 9.0),
             x0 + 16.0,
             y0 - 5.0,
             escape(&series.name)
@@ -954,6 +959,7 @@ mod tests {
         (0..n)
             .map(|k| Series {
                 name: format!("m<{k}>"),
+                look: k,
                 points: vec![(0.1, 1.0), (0.2, 0.5)],
             })
             .collect()

@@ -4,21 +4,29 @@
 //! cargo run --profile test -p lune-workbench --example experiment -- OUTDIR [SEEDS]
 //! ```
 //! Writes into `OUTDIR`:
-//! - `synthetic.csv`, `synthetic.md`, `synthetic.svg`: the sweep over the
-//!   smooth catalog curves (eps-adaptive samples);
-//! - `corners.csv`, `corners.md`: the shapes with sharp corners (square,
-//!   star, the open zigzag), sampled per piece (`Prepared::piecewise`,
-//!   spacing = eps times the shortest side, corners always sampled);
-//! - `noisy.csv`, `noisy.md`: the smooth curves at eps 0.2 with normal noise
-//!   (one point per sample, curve-data's model);
+//! - `synthetic.csv`, `synthetic.md`, `synthetic.svg`,
+//!   `synthetic-topological.svg`: the sweep over the smooth catalog curves
+//!   (eps-adaptive samples);
+//! - `corners.csv`, `corners.md`, `corners.svg`, `corners-topological.svg`:
+//!   the shapes with sharp corners (square, star, the open zigzag), sampled
+//!   per piece (`Prepared::piecewise`, spacing = eps times the shortest side,
+//!   corners always sampled);
+//! - `noisy.csv`, `noisy.md`, `noisy.svg`, `noisy-topological.svg`: the
+//!   smooth curves at eps 0.2 with normal noise (one point per sample,
+//!   curve-data's model);
 //! - `thesis-noise.csv`, `thesis-noise.md`: the same at eps 0.2 with the
 //!   thesis's model (3 points per sample, uniform in the disk of radius
 //!   `eps/2 * lfs`), scored topologically;
 //! - `noisy-summary.md`: median Hausdorff/diagonal, median components and
 //!   "worse than CRWN by more than 10%" counts for both noisy sweeps and
 //!   curve-data's noisy files;
-//! - `curve-data.csv`, `curve-data.md`, `curve-data.svg`: every with-truth
-//!   instance of `shared/curve-data`, when that directory exists.
+//! - `curve-data.csv`, `curve-data.md`, `curve-data.svg`,
+//!   `curve-data-topological.svg`: every with-truth instance of
+//!   `shared/curve-data`, when that directory exists.
+//!
+//! Each `X.svg` answers "how often is each method exact?" (exact match,
+//! methods on the input points), `X-topological.svg` the same for the
+//! methods scored topologically, as small multiples (`experiment::charts`).
 //!
 //! - `curve-synthetic.md`, `curve-curve-data.md`: the clean tables restricted
 //!   to CR (finite), the crusts and lune's own methods.
@@ -35,7 +43,7 @@ use std::fs;
 use std::path::Path;
 
 use lune_workbench::experiment::{
-    csv, markdown_table, noisy_summary, run_files, run_synthetic, svg_chart, Config, Row,
+    charts, csv, markdown_table, noisy_summary, run_files, run_synthetic, Config, Row,
 };
 use lune_workbench::{NoiseKind, Shape};
 
@@ -54,10 +62,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     eprintln!();
     fs::write(out.join("synthetic.csv"), csv(&rows))?;
     fs::write(out.join("synthetic.md"), markdown_table(&rows))?;
-    fs::write(
-        out.join("synthetic.svg"),
-        svg_chart(&rows, "Exact reconstructions, synthetic smooth curves"),
-    )?;
+    write_charts(out, "synthetic", &rows, "Synthetic smooth curves")?;
     fs::write(
         out.join("curve-synthetic.md"),
         markdown_table(&extract(&rows)),
@@ -76,6 +81,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     eprintln!();
     fs::write(out.join("corners.csv"), csv(&rows))?;
     fs::write(out.join("corners.md"), markdown_table(&rows))?;
+    write_charts(out, "corners", &rows, "Shapes with corners")?;
 
     let reference = "crwn-finite";
     let mut summary = String::from(
@@ -92,6 +98,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     eprintln!();
     fs::write(out.join("noisy.csv"), csv(&rows))?;
     fs::write(out.join("noisy.md"), markdown_table(&rows))?;
+    write_charts(out, "noisy", &rows, "Synthetic curves with normal noise")?;
     summary += "## Synthetic, normal noise, one point per sample (noisy.csv)\n\n";
     summary += &noisy_summary(&rows, reference);
 
@@ -142,15 +149,20 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             out.join("curve-curve-data.md"),
             markdown_table(&extract(&clean)),
         )?;
-        fs::write(
-            out.join("curve-data.svg"),
-            svg_chart(&rows, "Exact reconstructions, curve-data (clean)"),
-        )?;
+        write_charts(out, "curve-data", &rows, "curve-data (clean files)")?;
     }
     fs::write(out.join("noisy-summary.md"), summary)?;
     let doc = out.join("../reconstruction.md");
     if let Ok(text) = fs::read_to_string(&doc) {
         fs::write(&doc, splice(&text, out)?)?;
+    }
+    Ok(())
+}
+
+/// Writes `STEM.svg` and `STEM-topological.svg` (`experiment::charts`).
+fn write_charts(out: &Path, stem: &str, rows: &[Row], what: &str) -> std::io::Result<()> {
+    for c in charts(rows, what) {
+        fs::write(out.join(format!("{stem}{}.svg", c.suffix)), c.svg)?;
     }
     Ok(())
 }

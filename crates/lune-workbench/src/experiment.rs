@@ -2,7 +2,7 @@
 //! the with-truth PLY instances, scored by [`crate::metrics`].
 //!
 //! Each run produces one [`Row`]. [`csv`], [`markdown_table`] and
-//! [`svg_chart`] turn rows into the files `lune experiment` writes; the
+//! [`charts`] turn rows into the files `lune experiment` writes; the
 //! CLI passes a progress callback.
 //!
 //! # Success
@@ -20,7 +20,7 @@ use lune_predicates::Point;
 
 use crate::metrics::{self, Evaluation};
 use crate::sample::{Edge, Noise, NoiseKind, SampleError, Shape};
-use lune_io::svg::{line_chart, Chart, Figure, Series, Style};
+use lune_io::svg::{small_multiples, Chart, Figure, Series, Style};
 use lune_methods::Spec;
 use lune_reconstruct::HullPolicy;
 
@@ -104,6 +104,9 @@ pub struct Row {
     pub n: usize,
     /// Success (see the module docs).
     pub success: bool,
+    /// `success` is topological (the method makes new points, or the sample has no edge
+    /// truth), not the exact match of the edge set.
+    pub topological: bool,
     /// The evaluation.
     pub eval: Evaluation,
     /// Every truth edge is an RNG edge (Theorem 3.1's claim, checked).
@@ -213,6 +216,10 @@ pub fn run_instance(
     for &algo in algos {
         let (op, oe, time_s) = run_algo(algo, &t, pts);
         let mut eval = metrics::evaluate(&op, &oe, pts, &truth);
+        if expect.is_some() {
+            // No edge truth (several noise points per sample): edge scores mean nothing.
+            eval.edges = None;
+        }
         let (cp, ce) = curve.unwrap_or((pts, &truth));
         eval.distances = metrics::distances(&op, &oe, cp, ce);
         let topological = expect.is_some() || algo.method().new_points;
@@ -239,6 +246,7 @@ pub fn run_instance(
             algo: algo.label(),
             n: pts.len(),
             success,
+            topological,
             eval,
             rng_has_truth,
             time_s,
@@ -438,52 +446,104 @@ fn table_header(lead: &[&str], algos: &[String]) -> String {
     s
 }
 
-/// Markdown table: success rate (and mean F1 where defined) per algorithm
-/// (columns) and eps/noise level (rows), plus the share of instances where
-/// the RNG held every truth edge.
+/// Markdown tables of the rows, one metric per table, algorithms as columns and eps/noise
+/// levels as rows (with the share of instances where the RNG held every truth edge):
+/// 1. the success rate `successes/instances` (a sentence above the table says which
+///    columns count topological success, see the module docs);
+/// 2. the mean F1 of the edge set, where the output is on the input points and the sample
+///    has edge truth (`—` elsewhere; the table is left out when no cell has one);
+/// 3. the median Hausdorff distance / bbox diagonal, for every algorithm.
 pub fn markdown_table(rows: &[Row]) -> String {
     let algos = algos_in(rows);
-    let mut s = table_header(&["eps", "noise", "instances", "RNG ⊇ truth"], &algos);
-    for (eps, noise) in key_levels(rows) {
-        let at: Vec<&Row> = rows
-            .iter()
-            .filter(|r| r.eps.total_cmp(&eps).is_eq() && r.noise.total_cmp(&noise).is_eq())
-            .collect();
-        let first = &algos[0];
-        let inst: Vec<&&Row> = at.iter().filter(|r| &r.algo == first).collect();
+    if algos.is_empty() {
+        return String::new();
+    }
+    let levels = key_levels(rows);
+    let at = |eps: f64, noise: f64, a: &str| -> Vec<&Row> {
+        rows.iter()
+            .filter(|r| {
+                r.eps.total_cmp(&eps).is_eq() && r.noise.total_cmp(&noise).is_eq() && r.algo == a
+            })
+            .collect()
+    };
+    let lead = |s: &mut String, eps: f64, noise: f64| {
+        let inst = at(eps, noise, &algos[0]);
         let rng_ok = inst.iter().filter(|r| r.rng_has_truth).count();
+        let _ = write!(s, "| {eps} | {noise} | {} | {}/{} |", inst.len(), rng_ok, inst.len());
+    };
+    let lead_cols = ["eps", "noise", "instances", "RNG ⊇ truth"];
+    let topo: Vec<&String> = algos
+        .iter()
+        .filter(|a| rows.iter().any(|r| &r.algo == *a && r.topological))
+        .collect();
+    let mut s = String::from("**Success rate** (successes/instances): ");
+    if topo.len() == algos.len() {
+        s.push_str(
+            "topological success for every algorithm (no edge truth, or new points: every \
+             degree 2 on closed curves, as many components as the truth, Hausdorff < 2% of \
+             the diagonal).\n\n",
+        );
+    } else if topo.is_empty() {
+        s.push_str("exact match of the edge set with the truth.\n\n");
+    } else {
+        let names: Vec<&str> = topo.iter().map(|a| a.as_str()).collect();
         let _ = write!(
             s,
-            "| {eps} | {noise} | {} | {}/{} |",
-            inst.len(),
-            rng_ok,
-            inst.len()
+            "exact match of the edge set with the truth; topological success for {} (new \
+             points: every degree 2 on closed curves, as many components as the truth, \
+             Hausdorff < 2% of the diagonal).\n\n",
+            names.join(", ")
         );
+    }
+    s += &table_header(&lead_cols, &algos);
+    for &(eps, noise) in &levels {
+        lead(&mut s, eps, noise);
         for a in &algos {
-            let of: Vec<&&Row> = at.iter().filter(|r| &r.algo == a).collect();
+            let of = at(eps, noise, a);
             let ok = of.iter().filter(|r| r.success).count();
-            let f1: Vec<f64> = of
-                .iter()
-                .filter_map(|r| r.eval.edges.map(|e| e.f1))
-                .collect();
-            if f1.is_empty() {
-                let hd: Vec<f64> = of
+            let _ = write!(s, " {ok}/{} |", of.len());
+        }
+        s.push('\n');
+    }
+    let has_f1 = rows.iter().any(|r| r.eval.edges.is_some());
+    if has_f1 {
+        s.push_str(
+            "\n**Mean F1 of the edge set** (outputs on the input points, samples with edge \
+             truth; — where the method made new points).\n\n",
+        );
+        s += &table_header(&lead_cols, &algos);
+        for &(eps, noise) in &levels {
+            lead(&mut s, eps, noise);
+            for a in &algos {
+                let f1: Vec<f64> = at(eps, noise, a)
                     .iter()
-                    .filter_map(|r| r.eval.distances.map(|d| d.hausdorff))
+                    .filter_map(|r| r.eval.edges.map(|e| e.f1))
                     .collect();
-                let mh = if hd.is_empty() {
-                    f64::NAN
+                if f1.is_empty() {
+                    s.push_str(" — |");
                 } else {
-                    hd.iter().sum::<f64>() / hd.len() as f64
-                };
-                let _ = write!(s, " {ok}/{} (H {:.4}) |", of.len(), mh);
+                    let _ = write!(s, " {:.3} |", f1.iter().sum::<f64>() / f1.len() as f64);
+                }
+            }
+            s.push('\n');
+        }
+    }
+    s.push_str(
+        "\n**Median Hausdorff distance / bbox diagonal** of the output to the true curve \
+         (— where no output edge was drawn).\n\n",
+    );
+    s += &table_header(&lead_cols, &algos);
+    for &(eps, noise) in &levels {
+        lead(&mut s, eps, noise);
+        for a in &algos {
+            let hd: Vec<f64> = at(eps, noise, a)
+                .iter()
+                .filter_map(|r| r.eval.distances.map(|d| d.hausdorff))
+                .collect();
+            if hd.is_empty() {
+                s.push_str(" — |");
             } else {
-                let _ = write!(
-                    s,
-                    " {ok}/{} (F1 {:.3}) |",
-                    of.len(),
-                    f1.iter().sum::<f64>() / f1.len() as f64
-                );
+                let _ = write!(s, " {:.4} |", median(hd));
             }
         }
         s.push('\n');
@@ -564,42 +624,112 @@ pub fn noisy_summary(rows: &[Row], reference: &str) -> String {
     s
 }
 
-/// SVG line chart: success rate against eps (clean rows only, noise 0),
-/// one line per algorithm.
-pub fn svg_chart(rows: &[Row], title: &str) -> String {
+/// One chart of a part of the experiment: the file name's suffix after the part's stem
+/// (`""` or `"-topological"`) and the SVG.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ChartFile {
+    /// The suffix of the file name (`synthetic` + `-topological` + `.svg`).
+    pub suffix: &'static str,
+    /// The SVG document.
+    pub svg: String,
+}
+
+/// The charts of a part, one per question, as small multiples (one small plot per
+/// algorithm, the others grey behind it; a method keeps its colour and marker in every chart):
+/// - `""`: how often is each method on the input points exact (exact match of the edge set)?
+/// - `"-topological"`: how often does each method scored topologically (new points, or no
+///   edge truth) succeed?
+///
+/// The x axis is eps (clean rows, when there are several eps values) or else the noise level
+/// (when there are several); a part with one level (thesis noise) has no chart. `what` names
+/// the part in the titles.
+pub fn charts(rows: &[Row], what: &str) -> Vec<ChartFile> {
+    let algos = algos_in(rows);
+    let distinct = |v: Vec<f64>| {
+        let mut v = v;
+        v.sort_by(f64::total_cmp);
+        v.dedup();
+        v
+    };
     let clean: Vec<&Row> = rows
         .iter()
         .filter(|r| r.noise == 0.0 && r.eps.is_finite())
         .collect();
-    let mut eps: Vec<f64> = clean.iter().map(|r| r.eps).collect();
-    eps.sort_by(f64::total_cmp);
-    eps.dedup();
-    let series: Vec<Series> = algos_in(rows)
-        .into_iter()
-        .map(|a| {
-            let points = eps
-                .iter()
-                .filter_map(|&e| {
-                    let of: Vec<&&Row> =
-                        clean.iter().filter(|r| r.algo == a && r.eps == e).collect();
-                    (!of.is_empty()).then(|| {
-                        (
-                            e,
-                            of.iter().filter(|r| r.success).count() as f64 / of.len() as f64,
-                        )
+    let eps = distinct(clean.iter().map(|r| r.eps).collect());
+    let noise = distinct(rows.iter().map(|r| r.noise).collect());
+    let (x_of, used, ticks, x_label): (fn(&Row) -> f64, Vec<&Row>, Vec<f64>, &str) =
+        if eps.len() > 1 {
+            (|r| r.eps, clean, eps, "eps (sampling density; larger = sparser)")
+        } else if noise.len() > 1 {
+            (
+                |r| r.noise,
+                rows.iter().collect(),
+                noise,
+                "noise level (multiple of the local feature size)",
+            )
+        } else {
+            return Vec::new();
+        };
+    let mut out = Vec::new();
+    for (topological, suffix, question, y_label) in [
+        (
+            false,
+            "",
+            "how often is each method exact?",
+            "exact match of the edge set",
+        ),
+        (
+            true,
+            "-topological",
+            "how often do the methods scored topologically succeed?",
+            "topological success",
+        ),
+    ] {
+        let series: Vec<Series> = algos
+            .iter()
+            .enumerate()
+            .filter(|(_, a)| {
+                used.iter()
+                    .any(|r| &r.algo == *a && r.topological == topological)
+            })
+            .map(|(k, a)| {
+                let points = ticks
+                    .iter()
+                    .filter_map(|&x| {
+                        let of: Vec<&&Row> = used
+                            .iter()
+                            .filter(|r| &r.algo == a && x_of(r) == x)
+                            .collect();
+                        (!of.is_empty()).then(|| {
+                            let ok = of.iter().filter(|r| r.success).count();
+                            (x, ok as f64 / of.len() as f64)
+                        })
                     })
-                })
-                .collect();
-            Series { name: a, points }
-        })
-        .collect();
-    line_chart(&Chart {
-        title,
-        x_label: "eps (larger = sparser)",
-        y_label: "exact",
-        x_ticks: &eps,
-        series: &series,
-    })
+                    .collect();
+                Series {
+                    name: a.clone(),
+                    look: k,
+                    points,
+                }
+            })
+            .collect();
+        if series.is_empty() {
+            continue;
+        }
+        let title = format!("{what}: {question}");
+        let chart = Chart {
+            title: &title,
+            x_label,
+            y_label,
+            x_ticks: &ticks,
+            series: &series,
+        };
+        out.push(ChartFile {
+            suffix,
+            svg: small_multiples(&chart, 4),
+        });
+    }
+    out
 }
 
 /// An SVG picture of a reconstruction: output edges that are true edges in
@@ -614,19 +744,20 @@ pub fn svg_reconstruction(
     /// Truth edges the output misses: blue.
     const MISSED: Style = Style {
         stroke: "#1f77b4",
-        width: 2.0,
+        width: 2.4,
+        dash: 8.0,
         ..Style::EDGES
     };
     /// Output edges that are true (or all of them, without a truth): black.
     const RIGHT: Style = Style {
         stroke: "black",
-        width: 1.2,
+        width: 2.0,
         ..Style::EDGES
     };
     /// Output edges that are not true: red.
     const WRONG: Style = Style {
         stroke: "#d62728",
-        width: 2.0,
+        width: 2.6,
         ..Style::EDGES
     };
     let t = truth.map(metrics::normalize);
@@ -710,8 +841,11 @@ mod tests {
         assert!(r.success && r.rng_has_truth);
         // The arc: CR joins its two ends? At least the table and chart render.
         let md = markdown_table(&rows);
-        assert!(md.lines().count() == 2 + 4);
-        assert!(svg_chart(&rows, "t").contains("<polyline"));
+        // Three tables (success, F1, Hausdorff) of 4 levels, each with a sentence above it.
+        assert_eq!(md.lines().filter(|l| l.starts_with("| 0.")).count(), 3 * 4);
+        let charts = charts(&rows, "t");
+        assert_eq!(charts.len(), 2, "exact and topological");
+        assert!(charts.iter().all(|c| c.svg.contains("<polyline")));
         assert_eq!(csv(&rows).lines().count(), rows.len() + 1);
         for a in standard_algos() {
             assert_eq!(parse_algo(&a.label()), Some(a));
@@ -769,5 +903,80 @@ mod tests {
         let md = noisy_summary(&rows, "crwn-finite");
         assert_eq!(md.lines().count(), 3);
         assert!(md.contains("worse"));
+        // Issue 17 item 4: no edge truth, so no F1 anywhere (it read "0/50 (F1 0.000)").
+        assert!(rows.iter().all(|r| r.topological && r.eval.edges.is_none()));
+        let table = markdown_table(&rows);
+        assert!(!table.contains("F1"), "{table}");
+        assert!(table.contains("topological success for every algorithm"));
+        assert!(table.contains("Median Hausdorff"));
+        let f1_column = csv(&rows)
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').nth(10).map(str::to_string))
+            .collect::<Vec<_>>();
+        assert!(f1_column.iter().all(|f| f.as_deref() == Some("")), "{f1_column:?}");
+        // One level: no chart to draw.
+        assert!(charts(&rows, "thesis noise").is_empty());
+    }
+
+    /// Issue 17 item 4: one metric per table, with a sentence saying which; success of the
+    /// methods on the input points and of those making new points in separate charts, each
+    /// series with its own colour and marker.
+    #[test]
+    fn tables_hold_one_metric_each_and_charts_one_question_each() {
+        let config = Config {
+            shapes: vec!["circle".into(), "ellipse".into()],
+            eps: vec![0.2, 0.4],
+            seeds: 1,
+            ..Config::default()
+        };
+        let rows = run_synthetic(&config, &mut |_, _| {}).unwrap();
+        let md = markdown_table(&rows);
+        let tables: Vec<&str> = md.split("\n\n**").collect();
+        assert_eq!(tables.len(), 3, "{md}");
+        assert!(tables[0].contains("Success rate") && tables[0].contains("crwn-finite, curve-noisy"));
+        assert!(tables[1].starts_with("Mean F1") && tables[2].starts_with("Median Hausdorff"));
+        let cells = |t: &str| -> Vec<String> {
+            t.lines()
+                .filter(|l| l.starts_with("| 0."))
+                .flat_map(|l| l.split('|').skip(5).map(|c| c.trim().to_string()).collect::<Vec<_>>())
+                .filter(|c| !c.is_empty())
+                .collect()
+        };
+        let frac = |c: &str| c.split_once('/').is_some_and(|(a, b)| a.parse::<u32>().is_ok() && b.parse::<u32>().is_ok());
+        assert!(cells(tables[0]).iter().all(|c| frac(c)), "{}", tables[0]);
+        assert!(cells(tables[1]).iter().all(|c| c == "—" || c.parse::<f64>().is_ok()));
+        assert!(cells(tables[2]).iter().all(|c| c == "—" || c.parse::<f64>().is_ok()));
+        // crwn-finite (column 4 of the algorithms) has no F1: new points.
+        let crwn_col = standard_algos().iter().position(|a| a.label() == "crwn-finite").unwrap();
+        for l in tables[1].lines().filter(|l| l.starts_with("| 0.")) {
+            assert_eq!(l.split('|').nth(5 + crwn_col).unwrap().trim(), "—", "{l}");
+        }
+        let charts = charts(&rows, "synthetic");
+        assert_eq!(charts.len(), 2);
+        let exact = &charts[0].svg;
+        let topo = &charts[1].svg;
+        assert_eq!(charts[1].suffix, "-topological");
+        assert_eq!(exact.matches("<g class=\"panel\">").count(), 9);
+        assert_eq!(topo.matches("<g class=\"panel\">").count(), 2);
+        assert!(!exact.contains(">crwn-finite<") && topo.contains(">crwn-finite<"));
+        assert!(exact.contains("exact match of the edge set") && topo.contains("topological success"));
+        // Every series has its own colour, in both charts together.
+        let mut colours: Vec<String> = charts
+            .iter()
+            .flat_map(|c| {
+                c.svg
+                    .match_indices("<polyline class=\"series\"")
+                    .map(|(at, _)| {
+                        let k = at + c.svg[at..].find("stroke=\"").unwrap() + 8;
+                        c.svg[k..k + 7].to_string()
+                    })
+                    .collect::<Vec<_>>()
+            })
+            .collect();
+        assert_eq!(colours.len(), 11);
+        colours.sort();
+        colours.dedup();
+        assert_eq!(colours.len(), 11);
     }
 }
