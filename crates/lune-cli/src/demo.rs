@@ -58,11 +58,13 @@ pub struct DemoArgs {
     #[arg(long, default_value = "lune-demo")]
     pub out: PathBuf,
     /// The curve: circle, ellipse, limacon, rose, superellipse, blob, spiral, arc, two-circles,
-    /// annulus, square, star, figure-eight.
+    /// annulus, square, star, zigzag, figure-eight.
     #[arg(long, default_value = "blob")]
     pub shape: String,
     /// Sampling density: an eps-sample (every curve point within eps times the local feature
-    /// size of a sample; smaller is denser). Shapes with corners are sampled uniformly instead.
+    /// size of a sample; smaller is denser). Shapes with corners (square, star, zigzag) are
+    /// sampled piecewise instead: every corner, and steps of at most eps x the shortest side;
+    /// figure-eight evenly at eps x the median local feature size. The header says which.
     #[arg(long, default_value_t = 0.2)]
     pub eps: f64,
     /// Noise of the noisy copy, as the thesis's model: points within NOISE * eps * f(p) of
