@@ -612,11 +612,20 @@ mod tests {
         assert_eq!((tie.missing, tie.verdict()), (1, Verdict::Tie));
         let svg = render_svg(&c, 2, "square");
         let cert = &svg[svg.find("hierarchy certificate").expect("certificate")..];
-        assert!(!cert.contains("#c0392b"), "no red in the certificate: {cert}");
+        assert!(
+            !cert.contains("#c0392b"),
+            "no red in the certificate: {cert}"
+        );
         let at = cert.find("class=\"Tie\"").expect("the tie's line");
         let line = &cert[at..at + cert[at..].find("</text>").expect("end")];
-        assert!(line.contains("fill=\"#666\"") && line.contains("italic"), "{line}");
-        assert!(line.contains("note: nng ⊆ emst does not hold here, by ties"), "{line}");
+        assert!(
+            line.contains("fill=\"#666\"") && line.contains("italic"),
+            "{line}"
+        );
+        assert!(
+            line.contains("note: nng ⊆ emst does not hold here, by ties"),
+            "{line}"
+        );
         assert!(!line.contains("fails"));
         let html = render_html(&c, 2, "square");
         assert!(html.contains("<li class=\"note\">note: nng ⊆ emst"));
@@ -639,7 +648,9 @@ mod tests {
         assert!(!cr.deleted.is_empty(), "CR deletes something here");
         assert_eq!(cr.deleted.len() + cr.edges.len(), c.panels[0].edges.len());
         let svg = panel_svg(&c, cr, true);
-        let at = svg.find("<path class=\"deleted\"").expect("a deleted layer");
+        let at = svg
+            .find("<path class=\"deleted\"")
+            .expect("a deleted layer");
         let layer = &svg[at..at + svg[at..].find("/>").expect("end")];
         assert!(layer.contains("stroke-dasharray"));
         assert_eq!(layer.matches('M').count(), cr.deleted.len());
@@ -647,15 +658,27 @@ mod tests {
         let t = svg.find("<text class=\"title\"").expect("label");
         let num = |s: &str, key: &str| -> f64 {
             let k = s.find(key).expect(key) + key.len();
-            s[k..k + s[k..].find('"').expect("end")].parse().expect("number")
+            s[k..k + s[k..].find('"').expect("end")]
+                .parse()
+                .expect("number")
         };
         let (baseline, size) = (num(&svg[t..], "y=\""), num(&svg[t..], "font-size=\""));
         let top = svg
             .split(['M', 'L'])
             .skip(1)
-            .filter_map(|c| c.split(['"', 'h', 'Z']).next()?.split(' ').nth(1)?.parse::<f64>().ok())
+            .filter_map(|c| {
+                c.split(['"', 'h', 'Z'])
+                    .next()?
+                    .split(' ')
+                    .nth(1)?
+                    .parse::<f64>()
+                    .ok()
+            })
             .fold(f64::INFINITY, f64::min);
-        assert!(baseline + 0.25 * size < top - 5.0, "label at {baseline}, plot from {top}");
+        assert!(
+            baseline + 0.25 * size < top - 5.0,
+            "label at {baseline}, plot from {top}"
+        );
         assert!(panel_caption(cr).contains("deleted (dashed)"));
         assert!(svg.contains("<g class=\"scale-bar\""));
         // In the comparison, each panel carries its label and bar, nested.

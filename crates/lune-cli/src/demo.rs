@@ -507,11 +507,20 @@ mod tests {
             assert!(clean.points.contains(&Point::new(c.0, c.1)), "corner {c:?}");
         }
         let header = sampling.describe(clean.points.len());
-        assert!(header.contains("piecewise") && !header.contains("eps-sample with"), "{header}");
+        assert!(
+            header.contains("piecewise") && !header.contains("eps-sample with"),
+            "{header}"
+        );
         a.shape = "figure-eight".into();
         let (_, sampling, clean, _) = samples(&a).expect("samples");
-        assert!((50..500).contains(&clean.points.len()), "{}", clean.points.len());
-        assert!(sampling.describe(clean.points.len()).contains("uniform in arc length"));
+        assert!(
+            (50..500).contains(&clean.points.len()),
+            "{}",
+            clean.points.len()
+        );
+        assert!(sampling
+            .describe(clean.points.len())
+            .contains("uniform in arc length"));
         a.shape = "blob".into();
         let (_, sampling, _, _) = samples(&a).expect("samples");
         assert_eq!(sampling, Sampling::Eps(0.2));
@@ -539,14 +548,17 @@ mod tests {
             .split_once("  reconstruction, clean")
             .expect("two blocks");
         let (clean_table, noisy_table) = tables.split_once("  -- noisy").expect("two tables");
-        let (clean_scores, noisy_scores) =
-            scored.split_once("  reconstruction, noisy").expect("two score blocks");
+        let (clean_scores, noisy_scores) = scored
+            .split_once("  reconstruction, noisy")
+            .expect("two score blocks");
         let mut isolated_seen = false;
         for (table, block) in [(clean_table, clean_scores), (noisy_table, noisy_scores)] {
             for line in block.lines().filter(|l| l.contains("components ")) {
                 let kind = line.split_whitespace().next().expect("kind");
                 let after = &line[line.find("components ").expect("components") + 11..];
-                let mut it = after.split(|c: char| !c.is_ascii_digit()).filter(|t| !t.is_empty());
+                let mut it = after
+                    .split(|c: char| !c.is_ascii_digit())
+                    .filter(|t| !t.is_empty());
                 let (comps, isol): (usize, usize) = (
                     it.next().expect("n").parse().expect("n"),
                     it.next().expect("isolated").parse().expect("isolated"),
@@ -565,7 +577,10 @@ mod tests {
                 isolated_seen |= isol > 0;
             }
         }
-        assert!(isolated_seen, "the case where the two counts used to differ:\n{text}");
+        assert!(
+            isolated_seen,
+            "the case where the two counts used to differ:\n{text}"
+        );
     }
 
     #[test]

@@ -332,7 +332,9 @@ pub fn data_source(
     }
     match candidates.iter().find(|p| p.is_dir()) {
         // The shortest spelling of the folder for the messages (`a/b/../c` → `a/c`).
-        Some(p) => Ok(DataSource::Folder(fs::canonicalize(p).unwrap_or_else(|_| p.clone()))),
+        Some(p) => Ok(DataSource::Folder(
+            fs::canonicalize(p).unwrap_or_else(|_| p.clone()),
+        )),
         None => Ok(DataSource::Skipped(format!(
             "no curve-data folder found (tried {}); give --data DIR or set {DATA_ENV}",
             candidates
@@ -432,7 +434,9 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
     )? {
         DataSource::Folder(p) => Some(p),
         DataSource::Skipped(why) => {
-            warn(&format!("experiment: the curve-data part is skipped: {why}"));
+            warn(&format!(
+                "experiment: the curve-data part is skipped: {why}"
+            ));
             None
         }
     };

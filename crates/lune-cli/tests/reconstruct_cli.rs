@@ -443,14 +443,34 @@ fn tiny_experiment_writes_csv_table_and_chart() {
     let o = lune_in(
         &d,
         &[
-            "experiment", "--out", path(&out), "--seeds", "1", "--shapes", "circle", "--eps",
-            "0.2", "--algos", "rng", "--noisy", "none", "--corners", "none", "--thesis-noise",
-            "none", "--data", "none", "--quiet",
+            "experiment",
+            "--out",
+            path(&out),
+            "--seeds",
+            "1",
+            "--shapes",
+            "circle",
+            "--eps",
+            "0.2",
+            "--algos",
+            "rng",
+            "--noisy",
+            "none",
+            "--corners",
+            "none",
+            "--thesis-noise",
+            "none",
+            "--data",
+            "none",
+            "--quiet",
         ],
     );
     ok(&o);
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(!err.contains("1/1") && err.contains("skipped") && err.contains("wrote"), "{err}");
+    assert!(
+        !err.contains("1/1") && err.contains("skipped") && err.contains("wrote"),
+        "{err}"
+    );
 }
 
 /// Issue 17 item 4: without --data, the curve-data part no longer depends on the current
@@ -462,9 +482,24 @@ fn experiment_finds_the_curve_data_from_any_folder_or_says_why_not() {
     let d = dir("experiment-anywhere");
     let out = d.join("out");
     let args = [
-        "experiment", "--out", path(&out), "--seeds", "1", "--shapes", "circle", "--eps", "0.2",
-        "--algos", "cr-finite", "--noisy", "none", "--corners", "none", "--thesis-noise",
-        "none", "--quiet",
+        "experiment",
+        "--out",
+        path(&out),
+        "--seeds",
+        "1",
+        "--shapes",
+        "circle",
+        "--eps",
+        "0.2",
+        "--algos",
+        "cr-finite",
+        "--noisy",
+        "none",
+        "--corners",
+        "none",
+        "--thesis-noise",
+        "none",
+        "--quiet",
     ];
     let run = |env: Option<&str>| {
         let mut c = Command::new(LUNE);
@@ -478,19 +513,25 @@ fn experiment_finds_the_curve_data_from_any_folder_or_says_why_not() {
     let o = run(None);
     let table = ok(&o);
     let err = String::from_utf8_lossy(&o.stderr);
-    let shared = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/curve-data/with-truth");
+    let shared =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/curve-data/with-truth");
     if shared.is_dir() {
         assert!(out.join("curve-data.csv").exists(), "{err}");
         assert!(table.contains("## curve-data"));
         assert!(err.contains(".ply files under"), "{err}");
     } else {
         assert!(!out.join("curve-data.csv").exists());
-        assert!(err.contains("the curve-data part is skipped: no curve-data folder found (tried"), "{err}");
+        assert!(
+            err.contains("the curve-data part is skipped: no curve-data folder found (tried"),
+            "{err}"
+        );
     }
     // LUNE_CURVE_DATA: a folder of one PLY file.
     let data = d.join("data");
     std::fs::create_dir_all(&data).unwrap();
-    let ply = ok(&lune(&["sample", "circle", "--eps", "0.2", "--format", "ply"]));
+    let ply = ok(&lune(&[
+        "sample", "circle", "--eps", "0.2", "--format", "ply",
+    ]));
     std::fs::write(data.join("circ_eps0.2.ply"), ply).unwrap();
     let _ = std::fs::remove_dir_all(&out);
     let o = run(Some(path(&data)));
@@ -591,7 +632,10 @@ fn graph_cr_svg_draws_the_deleted_edges_dashed() {
             .count()
     };
     let (rng, cr) = (count("rng"), count("cr"));
-    assert!(rng > cr, "CR deletes RNG edges on this spiral ({rng} vs {cr})");
+    assert!(
+        rng > cr,
+        "CR deletes RNG edges on this spiral ({rng} vs {cr})"
+    );
     let svg = ok(&lune(&["graph", "cr", "--format", "svg", path(&pts)]));
     let layer = |class: &str| {
         let at = svg

@@ -717,7 +717,8 @@ pub fn small_multiples(c: &Chart<'_>, columns: usize) -> String {
 /// on one another stay apart.
 fn marker(k: usize, x: f64, y: f64) -> String {
     let (colour, shape) = series_look(k);
-    let paint = format!("fill=\"{colour}\" stroke=\"white\" stroke-width=\"0.8\" class=\"marker {shape}\"");
+    let paint =
+        format!("fill=\"{colour}\" stroke=\"white\" stroke-width=\"0.8\" class=\"marker {shape}\"");
     match k % MARKERS.len() {
         0 => format!("<circle cx=\"{x:.1}\" cy=\"{y:.1}\" r=\"3.8\" {paint}/>\n"),
         1 => format!(
@@ -907,32 +908,58 @@ mod tests {
         fig.caption("a long caption of a graph: 50 points, 49 edges");
         let (top, bottom) = fig.plot_area();
         let dot = Style::POINTS.width * fig.unit();
-        assert!(dot >= 0.006 * FRAME, "dots of {dot} units are too small to see");
+        assert!(
+            dot >= 0.006 * FRAME,
+            "dots of {dot} units are too small to see"
+        );
         let svg = fig.finish();
         let t = svg.find("<text class=\"title\"").expect("caption");
         let baseline: f64 = attr(&svg, t, "y").expect("y").parse().expect("number");
-        let size: f64 = attr(&svg, t, "font-size").expect("size").parse().expect("number");
+        let size: f64 = attr(&svg, t, "font-size")
+            .expect("size")
+            .parse()
+            .expect("number");
         // Descenders reach about 0.25 em below the baseline, capitals 0.75 em above it.
         assert!(baseline - 0.75 * size > 0.0 && baseline + 0.25 * size < top);
         for class in ["edges", "points"] {
             for (_, y) in path_points(&svg, class) {
-                assert!(y - dot / 2.0 > top && y + dot / 2.0 < bottom, "{class} at {y}");
+                assert!(
+                    y - dot / 2.0 > top && y + dot / 2.0 < bottom,
+                    "{class} at {y}"
+                );
             }
         }
         let b = svg.find("<g class=\"scale-bar\"").expect("a scale bar");
-        let len: f64 = attr(&svg, b, "data-length").expect("length").parse().expect("number");
+        let len: f64 = attr(&svg, b, "data-length")
+            .expect("length")
+            .parse()
+            .expect("number");
         // The data box is 0.98 wide: a bar of 0.1 or 0.2 (at most a fifth, a round number).
         assert_eq!(len, 0.1);
         assert!(svg[b..].contains(">0.1</text>"));
         let bar = &svg[b..b + svg[b..].find("</g>").expect("end")];
         let d = attr(bar, bar.find("<path").expect("path"), "d").expect("d");
-        let y_bar: f64 = d.split(['M', 'V', 'H', ' ']).nth(2).expect("y").parse().expect("y");
-        assert!(y_bar > bottom, "the bar lies below the plot, not over the data");
+        let y_bar: f64 = d
+            .split(['M', 'V', 'H', ' '])
+            .nth(2)
+            .expect("y")
+            .parse()
+            .expect("y");
+        assert!(
+            y_bar > bottom,
+            "the bar lies below the plot, not over the data"
+        );
     }
 
     #[test]
     fn scale_bars_are_round_lengths() {
-        for (side, want) in [(1.0, 0.2), (3.0, 0.5), (7.0, 1.0), (1e-9, 2e-10), (4e6, 5e5)] {
+        for (side, want) in [
+            (1.0, 0.2),
+            (3.0, 0.5),
+            (7.0, 1.0),
+            (1e-9, 2e-10),
+            (4e6, 5e5),
+        ] {
             let fig = Figure::fit(&[Point::new(0.0, 0.0), Point::new(side, side)]);
             let len = fig.scale_bar_length().expect("a bar");
             assert!((len / want - 1.0).abs() < 1e-9, "side {side}: {len}");

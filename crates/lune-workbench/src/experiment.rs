@@ -469,7 +469,13 @@ pub fn markdown_table(rows: &[Row]) -> String {
     let lead = |s: &mut String, eps: f64, noise: f64| {
         let inst = at(eps, noise, &algos[0]);
         let rng_ok = inst.iter().filter(|r| r.rng_has_truth).count();
-        let _ = write!(s, "| {eps} | {noise} | {} | {}/{} |", inst.len(), rng_ok, inst.len());
+        let _ = write!(
+            s,
+            "| {eps} | {noise} | {} | {}/{} |",
+            inst.len(),
+            rng_ok,
+            inst.len()
+        );
     };
     let lead_cols = ["eps", "noise", "instances", "RNG ⊇ truth"];
     let topo: Vec<&String> = algos
@@ -657,19 +663,20 @@ pub fn charts(rows: &[Row], what: &str) -> Vec<ChartFile> {
         .collect();
     let eps = distinct(clean.iter().map(|r| r.eps).collect());
     let noise = distinct(rows.iter().map(|r| r.noise).collect());
-    let (x_of, used, ticks, x_label): (fn(&Row) -> f64, Vec<&Row>, Vec<f64>, &str) =
-        if eps.len() > 1 {
-            (|r| r.eps, clean, eps, "eps (sampling density; larger = sparser)")
-        } else if noise.len() > 1 {
-            (
-                |r| r.noise,
-                rows.iter().collect(),
-                noise,
-                "noise level (multiple of the local feature size)",
-            )
-        } else {
-            return Vec::new();
-        };
+    // The x axis: eps over the clean rows, else the noise level over every row.
+    let by_eps = eps.len() > 1;
+    let x_of = |r: &Row| if by_eps { r.eps } else { r.noise };
+    let (used, ticks, x_label) = if by_eps {
+        (clean, eps, "eps (sampling density; larger = sparser)")
+    } else if noise.len() > 1 {
+        (
+            rows.iter().collect::<Vec<&Row>>(),
+            noise,
+            "noise level (multiple of the local feature size)",
+        )
+    } else {
+        return Vec::new();
+    };
     let mut out = Vec::new();
     for (topological, suffix, question, y_label) in [
         (
@@ -914,7 +921,10 @@ mod tests {
             .skip(1)
             .map(|l| l.split(',').nth(10).map(str::to_string))
             .collect::<Vec<_>>();
-        assert!(f1_column.iter().all(|f| f.as_deref() == Some("")), "{f1_column:?}");
+        assert!(
+            f1_column.iter().all(|f| f.as_deref() == Some("")),
+            "{f1_column:?}"
+        );
         // One level: no chart to draw.
         assert!(charts(&rows, "thesis noise").is_empty());
     }
@@ -934,21 +944,38 @@ mod tests {
         let md = markdown_table(&rows);
         let tables: Vec<&str> = md.split("\n\n**").collect();
         assert_eq!(tables.len(), 3, "{md}");
-        assert!(tables[0].contains("Success rate") && tables[0].contains("crwn-finite, curve-noisy"));
+        assert!(
+            tables[0].contains("Success rate") && tables[0].contains("crwn-finite, curve-noisy")
+        );
         assert!(tables[1].starts_with("Mean F1") && tables[2].starts_with("Median Hausdorff"));
         let cells = |t: &str| -> Vec<String> {
             t.lines()
                 .filter(|l| l.starts_with("| 0."))
-                .flat_map(|l| l.split('|').skip(5).map(|c| c.trim().to_string()).collect::<Vec<_>>())
+                .flat_map(|l| {
+                    l.split('|')
+                        .skip(5)
+                        .map(|c| c.trim().to_string())
+                        .collect::<Vec<_>>()
+                })
                 .filter(|c| !c.is_empty())
                 .collect()
         };
-        let frac = |c: &str| c.split_once('/').is_some_and(|(a, b)| a.parse::<u32>().is_ok() && b.parse::<u32>().is_ok());
+        let frac = |c: &str| {
+            c.split_once('/')
+                .is_some_and(|(a, b)| a.parse::<u32>().is_ok() && b.parse::<u32>().is_ok())
+        };
         assert!(cells(tables[0]).iter().all(|c| frac(c)), "{}", tables[0]);
-        assert!(cells(tables[1]).iter().all(|c| c == "—" || c.parse::<f64>().is_ok()));
-        assert!(cells(tables[2]).iter().all(|c| c == "—" || c.parse::<f64>().is_ok()));
+        assert!(cells(tables[1])
+            .iter()
+            .all(|c| c == "—" || c.parse::<f64>().is_ok()));
+        assert!(cells(tables[2])
+            .iter()
+            .all(|c| c == "—" || c.parse::<f64>().is_ok()));
         // crwn-finite (column 4 of the algorithms) has no F1: new points.
-        let crwn_col = standard_algos().iter().position(|a| a.label() == "crwn-finite").unwrap();
+        let crwn_col = standard_algos()
+            .iter()
+            .position(|a| a.label() == "crwn-finite")
+            .unwrap();
         for l in tables[1].lines().filter(|l| l.starts_with("| 0.")) {
             assert_eq!(l.split('|').nth(5 + crwn_col).unwrap().trim(), "—", "{l}");
         }
@@ -960,7 +987,9 @@ mod tests {
         assert_eq!(exact.matches("<g class=\"panel\">").count(), 9);
         assert_eq!(topo.matches("<g class=\"panel\">").count(), 2);
         assert!(!exact.contains(">crwn-finite<") && topo.contains(">crwn-finite<"));
-        assert!(exact.contains("exact match of the edge set") && topo.contains("topological success"));
+        assert!(
+            exact.contains("exact match of the edge set") && topo.contains("topological success")
+        );
         // Every series has its own colour, in both charts together.
         let mut colours: Vec<String> = charts
             .iter()
