@@ -468,6 +468,11 @@ pub fn markdown_table(rows: &[Row]) -> String {
     };
     let lead = |s: &mut String, eps: f64, noise: f64| {
         let inst = at(eps, noise, &algos[0]);
+        // Without edge truth (thesis noise) "RNG ⊇ truth" holds vacuously: say nothing.
+        if inst.iter().all(|r| r.eval.truth.components == 0) {
+            let _ = write!(s, "| {eps} | {noise} | {} | — |", inst.len());
+            return;
+        }
         let rng_ok = inst.iter().filter(|r| r.rng_has_truth).count();
         let _ = write!(
             s,
@@ -915,6 +920,7 @@ mod tests {
         let table = markdown_table(&rows);
         assert!(!table.contains("F1"), "{table}");
         assert!(table.contains("topological success for every algorithm"));
+        assert!(table.contains("| 0.2 | 0.1 | 2 | — |"), "no RNG ⊇ truth without truth");
         assert!(table.contains("Median Hausdorff"));
         let f1_column = csv(&rows)
             .lines()
