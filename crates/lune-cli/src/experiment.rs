@@ -313,22 +313,23 @@ pub fn data_source(
     env: Option<&str>,
     candidates: &[PathBuf],
 ) -> Result<DataSource, CliError> {
-    let given = |d: &str, what: &str| -> Result<DataSource, CliError> {
+    // `what` is the option as typed: `--data DIR` or `LUNE_CURVE_DATA=DIR`.
+    let given = |d: &str, what: String| -> Result<DataSource, CliError> {
         if d == "none" {
-            return Ok(DataSource::Skipped(format!("{what} none")));
+            return Ok(DataSource::Skipped(what));
         }
         let p = PathBuf::from(d);
         if p.is_dir() {
             Ok(DataSource::Folder(p))
         } else {
-            Err(usage(format!("{what} {d}: not a folder")))
+            Err(usage(format!("{what}: not a folder")))
         }
     };
     if let Some(d) = arg {
-        return given(d, "--data");
+        return given(d, format!("--data {d}"));
     }
     if let Some(d) = env.filter(|d| !d.is_empty()) {
-        return given(d, &format!("{DATA_ENV}="));
+        return given(d, format!("{DATA_ENV}={d}"));
     }
     match candidates.iter().find(|p| p.is_dir()) {
         // The shortest spelling of the folder for the messages (`a/b/../c` → `a/c`).
@@ -574,4 +575,59 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
         written.join(" ")
     ));
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Issue 17 item 4: when no default folder exists, the part is skipped with a reason that
+    /// lists what was tried; `none` skips on purpose; a wrong folder is a usage error.
+    #[test]
+    fn the_curve_data_source_is_explained() {
+        let missing = [
+            PathBuf::from("/nonexistent/lune/a"),
+            PathBuf::from("/nonexistent/lune/b"),
+        ];
+        match data_source(None, None, &missing).expect("no error") {
+            DataSource::Skipped(why) => {
+                assert!(
+                    why.contains("/nonexistent/lune/a, /nonexistent/lune/b"),
+                    "{why}"
+                );
+                assert!(
+                    why.contains("--data DIR") && why.contains(DATA_ENV),
+                    "{why}"
+                );
+            }
+            other => panic!("{other:?}"),
+        }
+        let here = std::env::temp_dir();
+        let found = data_source(None, None, &[missing[0].clone(), here.clone()]).expect("ok");
+        assert_eq!(
+            found,
+            DataSource::Folder(fs::canonicalize(&here).expect("temp dir"))
+        );
+        // --data wins over the variable, the variable over the defaults; an empty one is unset.
+        assert_eq!(
+            data_source(Some("none"), Some("/nonexistent"), &missing).expect("ok"),
+            DataSource::Skipped("--data none".into())
+        );
+        assert_eq!(
+            data_source(None, Some("none"), &missing).expect("ok"),
+            DataSource::Skipped(format!("{DATA_ENV}=none"))
+        );
+        assert!(matches!(
+            data_source(None, Some(""), &missing),
+            Ok(DataSource::Skipped(_))
+        ));
+        assert!(matches!(
+            data_source(None, Some("/nonexistent/lune"), &[here.clone()]),
+            Err(CliError::Usage(_))
+        ));
+        assert!(matches!(
+            data_source(Some("/nonexistent/lune"), None, &[here]),
+            Err(CliError::Usage(_))
+        ));
+    }
 }

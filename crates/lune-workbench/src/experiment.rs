@@ -920,7 +920,10 @@ mod tests {
         let table = markdown_table(&rows);
         assert!(!table.contains("F1"), "{table}");
         assert!(table.contains("topological success for every algorithm"));
-        assert!(table.contains("| 0.2 | 0.1 | 2 | — |"), "no RNG ⊇ truth without truth");
+        assert!(
+            table.contains("| 0.2 | 0.1 | 2 | — |"),
+            "no RNG ⊇ truth without truth"
+        );
         assert!(table.contains("Median Hausdorff"));
         let f1_column = csv(&rows)
             .lines()
