@@ -622,7 +622,7 @@ mod tests {
             Ok(DataSource::Skipped(_))
         ));
         assert!(matches!(
-            data_source(None, Some("/nonexistent/lune"), &[here.clone()]),
+            data_source(None, Some("/nonexistent/lune"), std::slice::from_ref(&here)),
             Err(CliError::Usage(_))
         ));
         assert!(matches!(
