@@ -4,9 +4,11 @@
 
 use std::io::{Read, Write};
 use std::net::{SocketAddr, TcpStream};
-use std::time::Duration;
+use std::time::{Duration, Instant};
 
-use lune_cli::serve::{ServeOptions, Server, ServerHandle, MAX_BODY_BYTES, MAX_POINTS};
+use lune_cli::serve::{
+    ServeOptions, Server, ServerHandle, Timeouts, MAX_BODY_BYTES, MAX_HEAD_BYTES, MAX_POINTS,
+};
 use serde_json::Value;
 
 /// A server on 127.0.0.1:0 answering in a background thread.
@@ -18,10 +20,15 @@ struct Running {
 
 impl Running {
     fn start() -> Running {
+        Running::with(2, Timeouts::default())
+    }
+
+    fn with(threads: usize, timeouts: Timeouts) -> Running {
         let server = Server::bind(ServeOptions {
             port: 0,
-            threads: 2,
+            threads,
             verbose: false,
+            timeouts,
         })
         .expect("bind an ephemeral loopback port");
         let addr = server.addr();
@@ -800,5 +807,377 @@ fn preset_eps_sample_is_denser_for_smaller_eps() {
     let r = post(s.addr, "/api/preset", r#"{"curve": "square", "eps": 0.2}"#);
     assert_eq!(r.status, 400);
     let r = post(s.addr, "/api/preset", r#"{"curve": "circle", "eps": 3}"#);
+    assert_eq!(r.status, 400);
+}
+
+// ---- issue 19 item 4: the server cannot be frozen ---------------------------
+
+/// Opens a connection and sends `bytes`, then leaves it open (a client that
+/// stalls).
+fn stall(addr: SocketAddr, bytes: &[u8]) -> TcpStream {
+    let mut s = TcpStream::connect(addr).expect("connect");
+    s.write_all(bytes).expect("write");
+    s
+}
+
+/// Reads what the server answers on a stalled connection.
+fn answer_of(mut s: TcpStream) -> String {
+    s.set_read_timeout(Some(Duration::from_secs(30))).ok();
+    let mut out = Vec::new();
+    let _ = s.read_to_end(&mut out);
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+/// The fastest of three `GET /api/info`, in seconds (one slow answer on a
+/// loaded machine is noise; a blocked server fails all three).
+fn fastest_info(addr: SocketAddr) -> f64 {
+    (0..3)
+        .map(|_| {
+            let t = Instant::now();
+            assert_eq!(get(addr, "/api/info").status, 200);
+            t.elapsed().as_secs_f64()
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+#[test]
+fn stalled_bodies_hold_no_worker_and_are_answered_408() {
+    // Issue 19 item 4: two POSTs with Content-Length >= 1025 and a partial
+    // body held both workers; GET /api/info waited 60 s and more.
+    let timeouts = Timeouts {
+        read: Duration::from_secs(2),
+        write: Duration::from_secs(5),
+    };
+    let s = Running::with(2, timeouts);
+    let head = format!(
+        "POST /api/compute HTTP/1.1\r\nHost: {}\r\nContent-Length: 2000\r\n\r\n{{\"points\": [",
+        s.addr
+    );
+    // More stalled clients than workers.
+    let stalled: Vec<_> = (0..3).map(|_| stall(s.addr, head.as_bytes())).collect();
+    std::thread::sleep(Duration::from_millis(100));
+    let t = fastest_info(s.addr);
+    assert!(t < 0.1, "GET /api/info took {t:.3} s while 3 clients stall");
+    let ok = post(
+        s.addr,
+        "/api/compute",
+        r#"{"points": [[0,0],[1,0],[0,1]], "layers": ["delaunay"]}"#,
+    );
+    assert_eq!(
+        ok.status, 200,
+        "a compute is answered while 3 clients stall"
+    );
+    for c in stalled {
+        let a = answer_of(c);
+        assert!(a.starts_with("HTTP/1.1 408"), "{a}");
+    }
+}
+
+#[test]
+fn a_huge_header_line_is_refused_431_before_it_ends() {
+    // Issue 19 item 4: four unfinished 64 MiB header lines took the RSS from
+    // 88 MB to 406 MB. Now at most MAX_HEAD_BYTES of a head is kept.
+    let s = Running::start();
+    let clients: Vec<_> = (0..4)
+        .map(|_| {
+            let addr = s.addr;
+            std::thread::spawn(move || {
+                let mut c = TcpStream::connect(addr).expect("connect");
+                let head = format!("GET / HTTP/1.1\r\nHost: {addr}\r\nX-Big: ");
+                c.write_all(head.as_bytes()).expect("write");
+                // 1 MiB of one header line, never ended; the server answers
+                // while it is still being sent (writes may then fail).
+                let piece = vec![b'a'; 64 << 10];
+                for _ in 0..16 {
+                    if c.write_all(&piece).is_err() {
+                        break;
+                    }
+                }
+                answer_of(c)
+            })
+        })
+        .collect();
+    for c in clients {
+        let a = c.join().expect("client");
+        assert!(a.starts_with("HTTP/1.1 431"), "{a:.200}");
+        assert!(a.contains(&MAX_HEAD_BYTES.to_string()), "{a:.300}");
+    }
+    assert_eq!(get(s.addr, "/api/info").status, 200, "still running");
+}
+
+#[test]
+fn conflicting_content_length_headers_are_refused() {
+    let s = Running::start();
+    let body = r#"{"points": []}"#;
+    let req = |lengths: &str| {
+        format!(
+            "POST /api/compute HTTP/1.1\r\nHost: {}\r\n{lengths}Connection: close\r\n\r\n{body}",
+            s.addr
+        )
+    };
+    let n = body.len();
+    let r = raw(
+        s.addr,
+        req(&format!(
+            "Content-Length: {n}\r\nContent-Length: {}\r\n",
+            n + 1
+        ))
+        .as_bytes(),
+    );
+    assert_eq!(r.status, 400);
+    assert!(
+        r.error().contains("conflicting Content-Length"),
+        "{}",
+        r.error()
+    );
+    let r = raw(
+        s.addr,
+        req(&format!("Content-Length: {n}, {}\r\n", n - 1)).as_bytes(),
+    );
+    assert_eq!(r.status, 400);
+    let r = raw(
+        s.addr,
+        req(&format!(
+            "Content-Length: {n}\r\nTransfer-Encoding: chunked\r\n"
+        ))
+        .as_bytes(),
+    );
+    assert_eq!(r.status, 400, "Content-Length with Transfer-Encoding");
+    let r = raw(s.addr, req("Content-Length: -1\r\n").as_bytes());
+    assert_eq!(r.status, 400);
+    // The same length twice is one length.
+    let r = raw(
+        s.addr,
+        req(&format!("Content-Length: {n}\r\nContent-Length: {n}\r\n")).as_bytes(),
+    );
+    assert_eq!(r.status, 200, "{}", String::from_utf8_lossy(&r.body));
+}
+
+#[test]
+fn every_host_header_is_checked() {
+    // Issue 19 item 4: only the first Host header was checked (loopback
+    // first, a foreign host second got 200).
+    let s = Running::start();
+    let two = |a: &str, b: &str| {
+        format!("GET / HTTP/1.1\r\nHost: {a}\r\nHost: {b}\r\nConnection: close\r\n\r\n")
+    };
+    let me = s.addr.to_string();
+    assert_eq!(raw(s.addr, two(&me, "evil.example").as_bytes()).status, 403);
+    assert_eq!(raw(s.addr, two("evil.example", &me).as_bytes()).status, 403);
+    let r = raw(s.addr, two(&me, &me).as_bytes());
+    assert_eq!(r.status, 400, "two Host headers");
+    let none = "GET / HTTP/1.1\r\nConnection: close\r\n\r\n";
+    assert_eq!(
+        raw(s.addr, none.as_bytes()).status,
+        400,
+        "HTTP/1.1 without Host"
+    );
+    let old = "GET / HTTP/1.0\r\n\r\n";
+    assert_eq!(
+        raw(s.addr, old.as_bytes()).status,
+        200,
+        "HTTP/1.0 may omit Host"
+    );
+}
+
+#[test]
+fn a_duplicated_key_is_refused() {
+    // Issue 19 item 4: a duplicated "points" key was accepted (the last won).
+    let s = Running::start();
+    for body in [
+        r#"{"points": [[0,0]], "points": [[1,1],[2,2],[3,3]]}"#,
+        r#"{"points": [[0,0]], "layers": ["rng"], "layers": ["delaunay"]}"#,
+        r#"{"points": [[0, "a"]], "points": []}"#,
+        r#"{"points": [[0,0]], "noise": {"eps": 0.1, "eps": 0.2}}"#,
+    ] {
+        let r = post(s.addr, "/api/compute", body);
+        assert_eq!(r.status, 400, "{body}");
+        assert!(r.error().contains("duplicate key"), "{body}: {}", r.error());
+    }
+    let r = post(
+        s.addr,
+        "/api/preset",
+        r#"{"curve": "circle", "curve": "blob", "n": 10}"#,
+    );
+    assert_eq!(r.status, 400);
+    assert!(r.error().contains("duplicate key"), "{}", r.error());
+}
+
+#[test]
+fn a_preset_over_the_limit_is_refused_before_it_is_built() {
+    // Issue 19 item 4: eps 1e-7 built up to 20M points for 8.8 s before the
+    // 400. The sampler now stops at MAX_POINTS (a bound on the work, here
+    // checked loosely: the old path took seconds even optimised).
+    let s = Running::start();
+    let t = Instant::now();
+    let r = post(
+        s.addr,
+        "/api/preset",
+        r#"{"curve": "ellipse", "n": 10, "eps": 1e-7}"#,
+    );
+    let secs = t.elapsed().as_secs_f64();
+    assert_eq!(r.status, 400);
+    assert!(r.error().contains("limit of 200000"), "{}", r.error());
+    assert!(secs < 2.0, "refused after {secs:.2} s");
+    let r = post(s.addr, "/api/preset", r#"{"curve": "ellipse", "eps": 0.1}"#);
+    assert_eq!(r.status, 200, "{}", r.error());
+}
+
+#[test]
+fn heavy_computations_do_not_keep_a_get_waiting() {
+    // Issue 19 item 4: two heavy requests made a GET wait 7.6 s.
+    let s = Running::start();
+    let pts: Vec<[f64; 2]> = grid_points(7, 60_000)
+        .into_iter()
+        .enumerate()
+        .map(|(i, [x, y])| [x + (i % 977) as f64 * 1e-3, y])
+        .collect();
+    let body = serde_json::json!({
+        "points": pts,
+        "layers": ["delaunay", "voronoi", "gabriel", "rng", "emst", "cr", "urquhart", "crust"],
+    })
+    .to_string();
+    let heavy: Vec<_> = (0..2)
+        .map(|_| {
+            let (addr, body) = (s.addr, body.clone());
+            std::thread::spawn(move || post(addr, "/api/compute", &body).status)
+        })
+        .collect();
+    std::thread::sleep(Duration::from_millis(300));
+    let t = fastest_info(s.addr);
+    let busy = heavy.iter().any(|h| !h.is_finished());
+    for h in heavy {
+        assert_eq!(h.join().expect("heavy"), 200);
+    }
+    assert!(
+        busy,
+        "the heavy requests ended before the GETs: make them heavier"
+    );
+    assert!(
+        t < 0.1,
+        "GET /api/info took {t:.3} s beside two heavy requests"
+    );
+}
+
+#[test]
+fn expect_100_continue_is_honoured() {
+    let s = Running::start();
+    let body = r#"{"points": [[0,0],[1,0],[0,1]], "layers": ["rng"]}"#;
+    let mut c = TcpStream::connect(s.addr).expect("connect");
+    c.set_read_timeout(Some(Duration::from_secs(10))).ok();
+    let head = format!(
+        "POST /api/compute HTTP/1.1\r\nHost: {}\r\nContent-Length: {}\r\nExpect: 100-continue\r\n\r\n",
+        s.addr,
+        body.len()
+    );
+    c.write_all(head.as_bytes()).expect("write");
+    let mut interim = [0u8; 25];
+    c.read_exact(&mut interim).expect("100 Continue");
+    assert_eq!(&interim, b"HTTP/1.1 100 Continue\r\n\r\n");
+    c.write_all(body.as_bytes()).expect("write body");
+    let a = answer_of(c);
+    assert!(a.starts_with("HTTP/1.1 200"), "{a}");
+}
+
+#[test]
+fn the_favicon_is_served() {
+    let s = Running::start();
+    for path in ["/favicon.ico", "/favicon.svg"] {
+        let r = get(s.addr, path);
+        assert_eq!(r.status, 200, "{path}");
+        assert_eq!(r.header("content-type"), Some("image/svg+xml"));
+        assert!(String::from_utf8_lossy(&r.body).starts_with("<svg"));
+    }
+}
+
+/// Decodes standard base64.
+fn unbase64(text: &str) -> Vec<u8> {
+    let val = |c: u8| match c {
+        b'A'..=b'Z' => c - b'A',
+        b'a'..=b'z' => c - b'a' + 26,
+        b'0'..=b'9' => c - b'0' + 52,
+        b'+' => 62,
+        b'/' => 63,
+        _ => panic!("not base64: {c}"),
+    };
+    let mut out = Vec::new();
+    for quad in text.as_bytes().chunks(4) {
+        let n = quad.iter().take_while(|&&c| c != b'=').count();
+        let mut acc = 0u32;
+        for (k, &c) in quad.iter().enumerate() {
+            acc |= u32::from(if k < n { val(c) } else { 0 }) << (18 - 6 * k);
+        }
+        out.extend_from_slice(&acc.to_be_bytes()[1..n]);
+    }
+    out
+}
+
+fn u32s(text: &str) -> Vec<u32> {
+    unbase64(text)
+        .chunks(4)
+        .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+        .collect()
+}
+
+fn f64s(text: &str) -> Vec<f64> {
+    unbase64(text)
+        .chunks(8)
+        .map(|b| f64::from_le_bytes(b.try_into().expect("8 bytes")))
+        .collect()
+}
+
+#[test]
+fn base64_answers_carry_the_same_numbers_as_json() {
+    let s = Running::start();
+    let pts = grid_points(3, 300);
+    let layers = ["delaunay", "voronoi", "rng", "cr", "crwn"];
+    let mut body = serde_json::json!({"points": pts, "layers": layers, "radius": 0.7});
+    let json = post(s.addr, "/api/compute", &body.to_string()).json();
+    body["encoding"] = "base64".into();
+    let b64 = post(s.addr, "/api/compute", &body.to_string()).json();
+    let flat_u32 = |v: &Value| -> Vec<u32> {
+        v.as_array()
+            .expect("array")
+            .iter()
+            .flat_map(|e| e.as_array().expect("pair").clone())
+            .map(|x| x.as_u64().expect("index") as u32)
+            .collect()
+    };
+    let flat_f64 = |v: &Value| -> Vec<f64> {
+        v.as_array()
+            .expect("array")
+            .iter()
+            .flat_map(|e| e.as_array().expect("tuple").clone())
+            .map(|x| x.as_f64().unwrap_or(f64::INFINITY))
+            .collect()
+    };
+    for l in layers {
+        let (a, b) = (&json["layers"][l], &b64["layers"][l]);
+        assert_eq!(
+            flat_u32(&a["edges"]),
+            u32s(b["edges"].as_str().expect("base64")),
+            "{l}"
+        );
+    }
+    let (a, b) = (&json["layers"]["voronoi"], &b64["layers"]["voronoi"]);
+    assert_eq!(
+        flat_f64(&a["vertices"]),
+        f64s(b["vertices"].as_str().expect("b64"))
+    );
+    assert_eq!(flat_f64(&a["rays"]), f64s(b["rays"].as_str().expect("b64")));
+    let (a, b) = (&json["layers"]["cr"], &b64["layers"]["cr"]);
+    assert_eq!(
+        flat_f64(&a["deleted"]),
+        f64s(b["deleted"].as_str().expect("b64"))
+    );
+    assert_eq!(
+        json["layers"]["crwn"]["radius"], 0.7,
+        "the radius used is answered"
+    );
+    let r = post(
+        s.addr,
+        "/api/compute",
+        r#"{"points": [], "encoding": "hex"}"#,
+    );
     assert_eq!(r.status, 400);
 }

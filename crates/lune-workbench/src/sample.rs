@@ -696,6 +696,20 @@ impl Prepared {
     /// arc length `h / 2 <= eps * f` of a sample. Closed components start at a
     /// random phase; open ones at their start, with the end point added.
     pub fn adaptive(&self, eps: f64, jitter: f64, seed: u64) -> Result<Sample, SampleError> {
+        self.adaptive_at_most(eps, jitter, seed, 20_000_000)
+    }
+
+    /// [`Prepared::adaptive`], stopped with [`SampleError::TooManyPoints`]
+    /// as soon as the sample would pass `max_points` points (so a front end
+    /// with a smaller limit never builds the millions of points a tiny
+    /// `eps` asks for: the work is bounded by `max_points`).
+    pub fn adaptive_at_most(
+        &self,
+        eps: f64,
+        jitter: f64,
+        seed: u64,
+        max_points: usize,
+    ) -> Result<Sample, SampleError> {
         if !(eps > 0.0 && eps.is_finite()) {
             return Err(SampleError::BadParameter("eps must be positive and finite"));
         }
@@ -705,9 +719,9 @@ impl Prepared {
         if !self.shape.is_smooth() {
             return Err(SampleError::NotSmooth(self.shape.name.clone()));
         }
-        const LIMIT: usize = 20_000_000;
         let mut rng = Pcg64::seed_from_u64(seed);
         let mut per_comp = Vec::new();
+        // Every sample pushed so far (the start of each component included).
         let mut count = 0usize;
         for tab in &self.comps {
             let len = tab.length();
@@ -731,6 +745,7 @@ impl Prepared {
                 0.0
             };
             let mut us = vec![start];
+            count += 1;
             let end = if closed { start + len } else { len };
             loop {
                 let u = *us.last().expect("non-empty");
@@ -740,8 +755,8 @@ impl Prepared {
                 }
                 us.push(u + h);
                 count += 1;
-                if count > LIMIT {
-                    return Err(SampleError::TooManyPoints(LIMIT));
+                if count > max_points {
+                    return Err(SampleError::TooManyPoints(max_points));
                 }
             }
             if !closed {

@@ -114,17 +114,137 @@ pub struct ComputeRequest {
     pub noisy_layers: Vec<(String, Layer)>,
     /// Also check the graph hierarchy (`lune_graphs::hierarchy`).
     pub hierarchy: bool,
+    /// How the answer writes its big arrays.
+    pub encoding: Encoding,
 }
 
-/// Parses a JSON body into an object.
+/// How an answer writes its big arrays (`"encoding"` of a compute request).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Encoding {
+    /// JSON arrays: `"edges": [[i, j], ...]` (the default).
+    #[default]
+    Json,
+    /// Each big array as one base64 string of little-endian numbers, flat:
+    /// `edges` (every layer's, Voronoi's too) as `u32` pairs, Voronoi
+    /// `vertices` as `f64` pairs and `rays` as `f64` triples (vertex, dx,
+    /// dy), CR's `deleted` as `f64` quintuples (i, j, length, d_i, d_j;
+    /// d = infinity is `+inf`). The page uses it: 10^5 points' Voronoi
+    /// diagram is 7 MB instead of 18 MB, and decoding is a typed-array view.
+    Base64,
+}
+
+/// Parses a JSON body into an object; a key repeated in any object of it is
+/// refused (serde_json would keep the last one silently).
 fn parse_object(body: &[u8]) -> Result<serde_json::Map<String, Value>, ApiError> {
     let text = std::str::from_utf8(body)
         .map_err(|e| ApiError::bad(format!("the body is not UTF-8: {e}")))?;
-    let value: Value =
-        serde_json::from_str(text).map_err(|e| ApiError::bad(format!("malformed JSON: {e}")))?;
+    let value = serde_json::from_str::<Strict>(text)
+        .map_err(|e| ApiError::bad(format!("malformed JSON: {e}")))?
+        .0;
     match value {
         Value::Object(map) => Ok(map),
         _ => Err(ApiError::bad("the body must be a JSON object")),
+    }
+}
+
+/// A JSON value whose objects have no repeated key.
+struct Strict(Value);
+
+impl<'de> serde::Deserialize<'de> for Strict {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Strict, D::Error> {
+        d.deserialize_any(StrictVisitor).map(Strict)
+    }
+}
+
+struct StrictVisitor;
+
+impl<'de> serde::de::Visitor<'de> for StrictVisitor {
+    type Value = Value;
+
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("a JSON value")
+    }
+    fn visit_bool<E>(self, v: bool) -> Result<Value, E> {
+        Ok(Value::Bool(v))
+    }
+    fn visit_i64<E>(self, v: i64) -> Result<Value, E> {
+        Ok(Value::from(v))
+    }
+    fn visit_u64<E>(self, v: u64) -> Result<Value, E> {
+        Ok(Value::from(v))
+    }
+    fn visit_f64<E: serde::de::Error>(self, v: f64) -> Result<Value, E> {
+        serde_json::Number::from_f64(v)
+            .map(Value::Number)
+            .ok_or_else(|| E::custom("a number is not finite"))
+    }
+    fn visit_str<E>(self, v: &str) -> Result<Value, E> {
+        Ok(Value::String(v.to_string()))
+    }
+    fn visit_string<E>(self, v: String) -> Result<Value, E> {
+        Ok(Value::String(v))
+    }
+    fn visit_unit<E>(self) -> Result<Value, E> {
+        Ok(Value::Null)
+    }
+    fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<Value, A::Error> {
+        let mut items = Vec::new();
+        while let Some(Strict(v)) = seq.next_element()? {
+            items.push(v);
+        }
+        Ok(Value::Array(items))
+    }
+    fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<Value, A::Error> {
+        let mut out = serde_json::Map::new();
+        while let Some(key) = map.next_key::<String>()? {
+            let Strict(v) = map.next_value()?;
+            if out.insert(key.clone(), v).is_some() {
+                return Err(serde::de::Error::custom(format!("duplicate key {key:?}")));
+            }
+        }
+        Ok(Value::Object(out))
+    }
+}
+
+/// The compute body's fast path: `points` straight into a vector (10^5
+/// points in a few ms), every other key a [`Strict`] value; a repeated key
+/// is refused.
+struct FastBody {
+    points: Option<Vec<[f64; 2]>>,
+    rest: serde_json::Map<String, Value>,
+}
+
+impl<'de> serde::Deserialize<'de> for FastBody {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<FastBody, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = FastBody;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a JSON object")
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                mut map: A,
+            ) -> Result<FastBody, A::Error> {
+                let mut body = FastBody {
+                    points: None,
+                    rest: serde_json::Map::new(),
+                };
+                while let Some(key) = map.next_key::<String>()? {
+                    let repeated = if key == "points" {
+                        body.points.replace(map.next_value()?).is_some()
+                    } else {
+                        let Strict(v) = map.next_value()?;
+                        body.rest.insert(key.clone(), v).is_some()
+                    };
+                    if repeated {
+                        return Err(serde::de::Error::custom(format!("duplicate key {key:?}")));
+                    }
+                }
+                Ok(body)
+            }
+        }
+        d.deserialize_map(V)
     }
 }
 
@@ -252,22 +372,19 @@ fn parse_layers(value: Option<&Value>, key: &str) -> Result<Vec<(String, Layer)>
 impl ComputeRequest {
     /// Parses and validates a `POST /api/compute` body.
     pub fn from_json(body: &[u8]) -> Result<ComputeRequest, ApiError> {
-        // Fast path: the points straight into a vector (10^5 points in a few
-        // ms); anything it refuses goes the slow way, which names the fault.
-        #[derive(serde::Deserialize)]
-        struct Fast {
-            points: Vec<[f64; 2]>,
-            #[serde(flatten)]
-            rest: serde_json::Map<String, Value>,
-        }
-        let (points, map) = match serde_json::from_slice::<Fast>(body) {
-            Ok(fast) => {
-                if fast.points.len() > MAX_POINTS {
-                    return Err(too_many_points(fast.points.len()));
+        // Fast path: the points straight into a vector; anything it refuses
+        // goes the slow way, which names the fault.
+        let (points, map) = match serde_json::from_slice::<FastBody>(body) {
+            Ok(FastBody {
+                points: Some(points),
+                rest,
+            }) => {
+                if points.len() > MAX_POINTS {
+                    return Err(too_many_points(points.len()));
                 }
-                (fast.points, fast.rest)
+                (points, rest)
             }
-            Err(_) => {
+            _ => {
                 let map = parse_object(body)?;
                 (parse_points(map.get("points"))?, map)
             }
@@ -286,6 +403,7 @@ impl ComputeRequest {
                 "noise",
                 "noisy_layers",
                 "hierarchy",
+                "encoding",
             ],
         )?;
         let layers = parse_layers(map.get("layers"), "layers")?;
@@ -312,7 +430,18 @@ impl ComputeRequest {
             Some(Value::Bool(b)) => *b,
             Some(_) => return Err(ApiError::bad("\"hierarchy\" must be true or false")),
         };
+        let encoding = match map.get("encoding") {
+            None | Some(Value::Null) => Encoding::Json,
+            Some(Value::String(s)) if s == "json" => Encoding::Json,
+            Some(Value::String(s)) if s == "base64" => Encoding::Base64,
+            Some(v) => {
+                return Err(ApiError::bad(format!(
+                    "unknown encoding {v}; known: \"json\", \"base64\""
+                )))
+            }
+        };
         Ok(ComputeRequest {
+            encoding,
             hierarchy,
             points,
             layers,

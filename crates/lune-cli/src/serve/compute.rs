@@ -7,7 +7,7 @@
 //! `lune-delaunay`), and the noise points of the CRWN panel.
 
 use std::collections::HashMap;
-use std::sync::{Mutex, OnceLock};
+use std::sync::{Arc, Mutex, OnceLock};
 use std::time::Instant;
 
 use lune_delaunay::construct::feature_size;
@@ -23,9 +23,10 @@ use serde::Serialize;
 use serde_json::{json, Map, Value};
 
 use super::api::{
-    ApiError, ComputeRequest, Layer, NoiseOptions, PresetRequest, MAX_BODY_BYTES, MAX_LAYERS,
-    MAX_POINTS,
+    ApiError, ComputeRequest, Encoding, Layer, NoiseOptions, PresetRequest, MAX_BODY_BYTES,
+    MAX_LAYERS, MAX_POINTS,
 };
+use super::http::{MAX_HEADERS, MAX_HEAD_BYTES};
 
 /// The largest point set CRWN runs on in a request: its prune circles hold
 /// Θ(n) points on clean dense samples, so the filter's cost grows about
@@ -65,6 +66,8 @@ pub(crate) fn info() -> Value {
             "max_body_bytes": MAX_BODY_BYTES,
             "max_layers": MAX_LAYERS,
             "max_crwn_points": MAX_CRWN_POINTS,
+            "max_head_bytes": MAX_HEAD_BYTES,
+            "max_headers": MAX_HEADERS,
         },
         "layers": layers_info(),
         "hull": ["finite", "infinite", "clip"],
@@ -115,20 +118,72 @@ fn prepared(name: &str) -> Result<Prepared, ApiError> {
 /// is given, from a seed (lune-reconstruct's samplers).
 pub(crate) fn preset(req: &PresetRequest) -> Result<Value, ApiError> {
     let shape = prepared(&req.curve)?;
+    // The eps-sampler stops at the limit: a tiny eps is refused after at
+    // most MAX_POINTS steps, never after building millions of points.
     let sample = match req.eps {
         None => shape.uniform(req.n, 0.0, req.seed),
-        Some(eps) => shape.adaptive(eps, 0.0, req.seed),
-    }
-    .map_err(|e| ApiError::bad(format!("preset {:?}: {e:?}", req.curve)))?;
-    if sample.points.len() > MAX_POINTS {
-        return Err(ApiError::bad(format!(
-            "preset {:?}: {} points exceed the limit of {MAX_POINTS}",
-            req.curve,
-            sample.points.len()
-        )));
-    }
+        Some(eps) => shape.adaptive_at_most(eps, 0.0, req.seed, MAX_POINTS),
+    };
+    let sample = match sample {
+        Ok(s) if s.points.len() <= MAX_POINTS => s,
+        Ok(s) => return Err(preset_too_large(req, s.points.len())),
+        Err(lune_workbench::sample::SampleError::TooManyPoints(_)) => {
+            return Err(preset_too_large(req, MAX_POINTS + 1))
+        }
+        Err(e) => return Err(ApiError::bad(format!("preset {:?}: {e}", req.curve))),
+    };
     let truth: Vec<[usize; 2]> = sample.edges.iter().map(|&(i, j)| [i, j]).collect();
     Ok(json!({ "points": points_json(&sample.points), "truth": truth }))
+}
+
+fn preset_too_large(req: &PresetRequest, n: usize) -> ApiError {
+    let n = if n > MAX_POINTS {
+        format!("more than {MAX_POINTS}")
+    } else {
+        n.to_string()
+    };
+    ApiError::bad(format!(
+        "preset {:?}: the sample would have {n} points, over the limit of {MAX_POINTS} \
+         (use a larger eps)",
+        req.curve
+    ))
+}
+
+/// Standard base64 (RFC 4648, with padding) of `bytes`.
+fn base64(bytes: &[u8]) -> String {
+    const ABC: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
+    for c in bytes.chunks(3) {
+        let b = [c[0], *c.get(1).unwrap_or(&0), *c.get(2).unwrap_or(&0)];
+        let n = (u32::from(b[0]) << 16) | (u32::from(b[1]) << 8) | u32::from(b[2]);
+        for k in 0..4 {
+            if k <= c.len() {
+                out.push(char::from(ABC[((n >> (18 - 6 * k)) & 63) as usize]));
+            } else {
+                out.push('=');
+            }
+        }
+    }
+    out
+}
+
+/// `u32` pairs, flat, little-endian, base64.
+fn base64_pairs(pairs: impl Iterator<Item = (u32, u32)>) -> String {
+    let mut bytes = Vec::new();
+    for (a, b) in pairs {
+        bytes.extend_from_slice(&a.to_le_bytes());
+        bytes.extend_from_slice(&b.to_le_bytes());
+    }
+    base64(&bytes)
+}
+
+/// `f64`s, flat, little-endian, base64.
+fn base64_f64(xs: impl Iterator<Item = f64>) -> String {
+    let mut bytes = Vec::new();
+    for x in xs {
+        bytes.extend_from_slice(&x.to_le_bytes());
+    }
+    base64(&bytes)
 }
 
 fn points_json(points: &[Point]) -> Value {
@@ -143,19 +198,20 @@ fn triangulation_error(e: TriangulationError) -> ApiError {
     ApiError::bad(format!("the points cannot be triangulated: {e}"))
 }
 
-/// Edge statistics for the comparison table: over the distinct vertices that
-/// the edges index (`n` points, duplicates counted as their representative by
-/// the caller's `is_vertex`).
-fn edges_json(edges: &[(u32, u32)]) -> Value {
-    Value::Array(edges.iter().map(|&(i, j)| json!([i, j])).collect())
+/// An edge list as JSON: `[[i, j], ...]`, or base64 `u32` pairs.
+fn edges_json(edges: &[(u32, u32)], enc: Encoding) -> Value {
+    match enc {
+        Encoding::Json => Value::Array(edges.iter().map(|&(i, j)| json!([i, j])).collect()),
+        Encoding::Base64 => Value::String(base64_pairs(edges.iter().copied())),
+    }
 }
 
 /// One layer's JSON. The big ones (edge lists, the Voronoi diagram) are
 /// typed so that serde writes them straight out, without a `Value` per
 /// element (which would dominate the answer's cost on large inputs).
 enum LayerJson {
-    /// `{"edges": [[i, j], ...]}`.
-    Edges(Vec<(u32, u32)>),
+    /// `{"edges": [[i, j], ...]}` (or base64).
+    Edges(Vec<(u32, u32)>, Encoding),
     /// The Voronoi diagram (see [`voronoi_json`]).
     Voronoi(VoronoiJson),
     /// Anything else (CR, CRWN).
@@ -168,8 +224,16 @@ impl Serialize for LayerJson {
         struct EdgesOnly<'a> {
             edges: &'a [(u32, u32)],
         }
+        #[derive(Serialize)]
+        struct EdgesBase64 {
+            edges: String,
+        }
         match self {
-            LayerJson::Edges(edges) => EdgesOnly { edges }.serialize(s),
+            LayerJson::Edges(edges, Encoding::Json) => EdgesOnly { edges }.serialize(s),
+            LayerJson::Edges(edges, Encoding::Base64) => EdgesBase64 {
+                edges: base64_pairs(edges.iter().copied()),
+            }
+            .serialize(s),
             LayerJson::Voronoi(v) => v.serialize(s),
             LayerJson::Value(v) => v.serialize(s),
         }
@@ -246,8 +310,9 @@ fn layer_out(
     layer: Layer,
     req: &ComputeRequest,
 ) -> LayerResult {
+    let enc = req.encoding;
     let spec = match layer {
-        Layer::Voronoi => return Ok((LayerJson::Voronoi(voronoi_json(tri)), None)),
+        Layer::Voronoi => return Ok((LayerJson::Voronoi(voronoi_json(tri, enc)), None)),
         Layer::Method(spec) => spec,
     };
     let m = spec.method();
@@ -296,11 +361,11 @@ fn layer_out(
         .total_length(out.points.as_deref().unwrap_or(points));
     let stats = (out.graph.stats(), length);
     if !m.takes(Param::Hull) && out.points.is_none() {
-        return Ok((LayerJson::Edges(edges), Some(stats)));
+        return Ok((LayerJson::Edges(edges, enc), Some(stats)));
     }
-    let mut value = json!({ "edges": edges_json(&edges) });
+    let mut value = json!({ "edges": edges_json(&edges, enc) });
     if m.takes(Param::Hull) {
-        value["deleted"] = deleted_json(&out.deleted);
+        value["deleted"] = deleted_json(&out.deleted, enc);
         value["hull"] = json!(req.hull.name());
     }
     if let Some(p) = &out.points {
@@ -333,7 +398,18 @@ fn layer_out(
 
 /// CR's deleted edges as `[i, j, length, d_i, d_j]`; d = infinity (a site
 /// whose edges are never deleted) is `null` in JSON.
-fn deleted_json(deleted: &[lune_reconstruct::DeletedEdge]) -> Value {
+fn deleted_json(deleted: &[lune_reconstruct::DeletedEdge], enc: Encoding) -> Value {
+    if enc == Encoding::Base64 {
+        return Value::String(base64_f64(deleted.iter().flat_map(|d| {
+            [
+                f64::from(d.edge.0),
+                f64::from(d.edge.1),
+                d.length,
+                d.d_i,
+                d.d_j,
+            ]
+        })));
+    }
     let finite = |x: f64| if x.is_finite() { json!(x) } else { Value::Null };
     Value::Array(
         deleted
@@ -377,7 +453,7 @@ fn hierarchy_json(tri: &Triangulation) -> Value {
 /// Delaunay edges), `rays` `[vertex, dx, dy]` (dual to hull edges, pointing
 /// outward) and, when there is no triangle (all points collinear), `lines`
 /// `[px, py, dx, dy]`: the bisectors of consecutive points.
-fn voronoi_json(tri: &Triangulation) -> VoronoiJson {
+fn voronoi_json(tri: &Triangulation, encoding: Encoding) -> VoronoiJson {
     let scale = tri.scale();
     let vor = tri.voronoi();
     let vertices = vor
@@ -412,16 +488,47 @@ fn voronoi_json(tri: &Triangulation) -> VoronoiJson {
         edges,
         rays,
         lines,
+        encoding,
     }
 }
 
 /// The Voronoi layer as it is written (see [`voronoi_json`]).
-#[derive(Serialize)]
 struct VoronoiJson {
     vertices: Vec<[f64; 2]>,
     edges: Vec<(usize, usize)>,
     rays: Vec<(usize, f64, f64)>,
     lines: Vec<[f64; 4]>,
+    encoding: Encoding,
+}
+
+impl Serialize for VoronoiJson {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut m = s.serialize_map(Some(4))?;
+        match self.encoding {
+            Encoding::Json => {
+                m.serialize_entry("vertices", &self.vertices)?;
+                m.serialize_entry("edges", &self.edges)?;
+                m.serialize_entry("rays", &self.rays)?;
+            }
+            Encoding::Base64 => {
+                let index = |i: usize| u32::try_from(i).unwrap_or(u32::MAX);
+                m.serialize_entry(
+                    "vertices",
+                    &base64_f64(self.vertices.iter().flatten().copied()),
+                )?;
+                m.serialize_entry(
+                    "edges",
+                    &base64_pairs(self.edges.iter().map(|&(a, b)| (index(a), index(b)))),
+                )?;
+                m.serialize_entry(
+                    "rays",
+                    &base64_f64(self.rays.iter().flat_map(|&(a, dx, dy)| [a as f64, dx, dy])),
+                )?;
+            }
+        }
+        m.serialize_entry("lines", &self.lines)?;
+        m.end()
+    }
 }
 
 /// SplitMix64 (Steele, Lea, Flood, OOPSLA 2014): a small, seedable,
@@ -473,6 +580,8 @@ struct Response {
     distinct: usize,
     duplicates: usize,
     triangulate_s: f64,
+    /// The triangulation was the previous request's (same points).
+    triangulation_cached: bool,
     layers: LayerMap,
     table: Vec<Value>,
     errors: Map<String, Value>,
@@ -489,6 +598,7 @@ fn response(points: &[Point], tri: &Triangulation, triangulate_s: f64, answer: A
         distinct: tri.num_vertices(),
         duplicates: tri.duplicate_count(),
         triangulate_s,
+        triangulation_cached: false,
         layers: answer.layers,
         table: answer.table,
         errors: answer.errors,
@@ -497,14 +607,42 @@ fn response(points: &[Point], tri: &Triangulation, triangulate_s: f64, answer: A
     }
 }
 
+/// The last point set triangulated, and its triangulation: the page asks
+/// again for the same points whenever a layer is switched on, and at 10^5
+/// points the triangulation is most of a request's time. Points compare by
+/// their bits (so `-0` and `0` differ, as the echoed points do).
+fn triangulation_of(points: &[Point]) -> Result<(Arc<Triangulation>, f64, bool), ApiError> {
+    type Last = Option<(Vec<[u64; 2]>, Arc<Triangulation>, f64)>;
+    static LAST: OnceLock<Mutex<Last>> = OnceLock::new();
+    let last = LAST.get_or_init(|| Mutex::new(None));
+    let key: Vec<[u64; 2]> = points
+        .iter()
+        .map(|p| [p.x.to_bits(), p.y.to_bits()])
+        .collect();
+    if let Ok(guard) = last.lock() {
+        if let Some((k, tri, secs)) = guard.as_ref() {
+            if *k == key {
+                return Ok((Arc::clone(tri), *secs, true));
+            }
+        }
+    }
+    let started = Instant::now();
+    let tri =
+        Arc::new(triangulate(points, Algorithm::DivideAndConquer).map_err(triangulation_error)?);
+    let secs = started.elapsed().as_secs_f64();
+    if let Ok(mut guard) = last.lock() {
+        *guard = Some((key, Arc::clone(&tri), secs));
+    }
+    Ok((tri, secs, false))
+}
+
 /// `POST /api/compute`.
 pub(crate) fn compute(req: &ComputeRequest) -> Result<String, ApiError> {
     let points = to_points(&req.points);
-    let started = Instant::now();
-    let tri = triangulate(&points, Algorithm::DivideAndConquer).map_err(triangulation_error)?;
-    let triangulate_s = started.elapsed().as_secs_f64();
+    let (tri, triangulate_s, cached) = triangulation_of(&points)?;
     let answer = compute_layers(&points, &tri, &req.layers, req);
     let mut out = response(&points, &tri, triangulate_s, answer);
+    out.triangulation_cached = cached;
     if req.hierarchy {
         out.hierarchy = Some(hierarchy_json(&tri));
     }
