@@ -211,7 +211,7 @@ def click_plan(w, h):
 
 
 PIXEL_CHECK = """
-const drawn = window.lune.state.drawn.cr || [];
+const drawn = window.lune.drawn('cr');
 const pts = window.lune.state.points;
 const canvas = document.getElementById('canvas-main');
 const ctx = canvas.getContext('2d');
@@ -307,7 +307,9 @@ def run(args, procs, tmp):
     wd.click("#btn-remove")
     wait_idle(wd)
     state = wd.js("""const s = window.lune.state;
-      return {drawn: s.drawn, layers: Object.keys(s.result.layers), errors: s.result.errors,
+      const drawn = {};
+      for (const k of Object.keys(s.drawn)) drawn[k] = window.lune.drawn(k);
+      return {drawn: drawn, layers: Object.keys(s.result.layers), errors: s.result.errors,
               voronoi: s.result.layers.voronoi ? s.result.layers.voronoi.vertices.length : -1};""")
     expect(not state["errors"], "the server computed every layer (errors: %s)" % state["errors"])
     expect(set(["voronoi", "rng", "cr"]) <= set(state["layers"]), "Voronoi, RNG and CR are drawn")
@@ -342,7 +344,7 @@ def run(args, procs, tmp):
     missing = wd.js(PIXEL_CHECK)
     expect(missing == [], "every CR edge is on the canvas (missing: %s)" % missing)
     wd.screenshot(os.path.join(args.out, "cr.png"))
-    victim = norm(wd.js("return window.lune.state.drawn.cr;"))[0]
+    victim = norm(wd.js("return window.lune.drawn('cr');"))[0]
     wd.js(ERASE_ONE, list(victim))
     missing = wd.js(PIXEL_CHECK)
     expect([tuple(m) for m in missing] == [victim],
@@ -358,7 +360,7 @@ def run(args, procs, tmp):
       return {noisy: r.noisy ? r.noisy.points.length : -1,
               errors: Object.assign({}, r.errors, r.noisy ? r.noisy.errors : {}),
               crwn: r.noisy && r.noisy.layers.crwn ? r.noisy.layers.crwn : null,
-              drawn: window.lune.state.drawnNoisy.crwn || null};""")
+              drawn: window.lune.drawn('crwn', true)};""")
     expect(res["noisy"] == 3 * len(plan), "the noisy copy has %d points (3 per reference point)" % res["noisy"])
     if res["crwn"] is None:
         log("SKIP: this build has no crwn (%s)" % res["errors"])
@@ -392,7 +394,7 @@ def run(args, procs, tmp):
     wd.click("#preset-load")
     wait_for(lambda: wd.js("return window.lune.state.points.length === 80 && window.lune.idle();"), "the preset")
     svg = wd.js("return window.lune.exportSvg();")
-    cr_now = len(wd.js("return window.lune.state.drawn.cr;"))
+    cr_now = len(wd.js("return window.lune.drawn('cr');"))
     expect(svg.startswith("<svg") and svg.count("<circle") == 80,
            "Export SVG draws the 80 preset points (CR has %d edges)" % cr_now)
     wd.screenshot(os.path.join(args.out, "preset.png"))

@@ -31,7 +31,7 @@
     "nn-crust": { label: "NN-crust", color: "#b7950b", width: 2 },
     "conservative-crust": { label: "conservative crust", color: "#6c3483", width: 2 },
     cr: { label: "CR (Remove Edges)", color: "#111111", width: 2.5 },
-    crwn: { label: "CRWN", color: "#111111", width: 2.5 },
+    crwn: { label: "CRWN", color: "#0b6e4f", width: 2.5 },
   };
   const PALETTE = ["#1abc9c", "#e67e22", "#9b59b6", "#34495e", "#f1c40f", "#e84393"];
   // Layers the page draws over its own points only (new points are CRWN's alone here).
@@ -45,6 +45,9 @@
         return { key: l.name, label: st.label, color: st.color, width: st.width, summary: l.summary };
       });
   }
+  // CR's deleted edges: dashed red over a white underlay, so whatever layer
+  // lies beneath (the RNG's blue, the Delaunay grey) the gaps stay white and
+  // the dashes red.
   const DELETED_COLOR = "#e23b3b";
   const CIRCLE_COLOR = "#e08a2c";
   const FILTERED_COLOR = "#2a5db0";
@@ -75,11 +78,19 @@
     info: null,
     timing: null, // where the last request's time went
     hierarchy: false, // ask for the hierarchy certificate
+    radiusError: null, // the radius box's text when it is not a positive number
+    pending: 0, // presets and imports in flight (idle() waits for them)
+    version: 0, // bumped on every change of what the main panel shows
+    frames: [], // the last frames: {kind: "full" | "blit", ms}
+    lastDrawAt: 0, // performance.now() at the end of the last full frame
+    cache: null, // the layers answered for the current points and options
   };
 
   // ---- views: world <-> screen ---------------------------------------------
   // One view shared by both panels (the panels are linked). y points up.
-  const view = { cx: 0, cy: 0, scale: 1, fitted: false };
+  // `auto`: the view is the last fit (no pan or zoom since), so a window
+  // resize fits again.
+  const view = { cx: 0, cy: 0, scale: 1, fitted: false, auto: true };
   const panels = {
     main: { canvas: $("canvas-main"), w: 0, h: 0 },
     noisy: { canvas: $("canvas-noisy"), w: 0, h: 0 },
@@ -101,13 +112,19 @@
       panel.canvas.width = Math.max(1, Math.round(r.width * dpr));
       panel.canvas.height = Math.max(1, Math.round(r.height * dpr));
     }
-    if (!view.fitted) {
+    if (!view.fitted && state.points.length === 0) {
       // Empty page: world coordinates are canvas pixels, origin bottom-left.
       view.cx = panels.main.w / 2;
       view.cy = panels.main.h / 2;
       view.scale = 1;
     }
     draw();
+  }
+  // A window resize: new canvas sizes, and the points fitted again unless the
+  // view was panned or zoomed by hand.
+  function onWindowResize() {
+    resize();
+    if (state.points.length && view.auto) fit();
   }
 
   function fit() {
@@ -125,6 +142,7 @@
     view.scale = 0.9 * Math.min(panel.w / w, panel.h / h);
     if (!isFinite(view.scale) || view.scale <= 0) view.scale = 1;
     view.fitted = true;
+    view.auto = true;
     draw();
   }
 
@@ -136,6 +154,9 @@
   }
 
   // ---- the request -----------------------------------------------------------
+  // Layers already answered for the current points and options are kept
+  // (state.cache): switching a layer on asks the server for that layer only
+  // (and the server reuses its triangulation of the same points).
   function layerNames() {
     const names = [];
     for (const key of state.on) {
@@ -152,8 +173,8 @@
     return key;
   }
 
-  function requestBody() {
-    const body = { points: state.points, layers: layerNames(), hull: state.hull, radius: state.radius, hierarchy: state.hierarchy };
+  function requestBody(names, hierarchy) {
+    const body = { points: state.points, layers: names, hull: state.hull, radius: state.radius, hierarchy, encoding: "base64" };
     if (state.mode === "crwn") {
       body.noise = { eps: state.noise.eps, copies: state.noise.copies, seed: state.noise.seed };
       body.noisy_layers = ["crwn"];
@@ -161,9 +182,65 @@
     return body;
   }
 
+  // ---- the answer's arrays: base64 little-endian -> typed arrays ----------
+  function bytesOf(text) {
+    const bin = atob(text);
+    const out = new Uint8Array(bin.length);
+    for (let i = 0; i < bin.length; i++) out[i] = bin.charCodeAt(i);
+    return out.buffer;
+  }
+  // Flat Uint32Array of pairs, from base64 or from JSON [[i, j], ...].
+  function flatU32(v) {
+    if (typeof v === "string") return new Uint32Array(bytesOf(v));
+    const out = new Uint32Array(v.length * 2);
+    for (let k = 0; k < v.length; k++) { out[2 * k] = v[k][0]; out[2 * k + 1] = v[k][1]; }
+    return out;
+  }
+  // Flat Float64Array of k-tuples (null: infinity), from base64 or JSON.
+  function flatF64(v, k) {
+    if (typeof v === "string") return new Float64Array(bytesOf(v));
+    const out = new Float64Array(v.length * k);
+    for (let i = 0; i < v.length; i++) for (let j = 0; j < k; j++) out[i * k + j] = v[i][j] === null ? Infinity : v[i][j];
+    return out;
+  }
+  function normLayer(name, out) {
+    const o = Object.assign({}, out);
+    if ("edges" in o) o.edges = flatU32(o.edges);
+    if (name === "voronoi") { o.vertices = flatF64(o.vertices, 2); o.rays = flatF64(o.rays, 3); }
+    if (o.deleted) {
+      o.deleted = flatF64(o.deleted, 5);
+      o.deletedEdges = new Uint32Array(o.deleted.length / 5 * 2);
+      for (let k = 0; k < o.deleted.length / 5; k++) { o.deletedEdges[2 * k] = o.deleted[5 * k]; o.deletedEdges[2 * k + 1] = o.deleted[5 * k + 1]; }
+    }
+    if (o.points) o.flat = flatF64(o.points, 2);
+    return o;
+  }
+  function normAnswer(answer) {
+    const layers = {};
+    for (const [name, out] of Object.entries(answer.layers || {})) layers[name] = normLayer(name, out);
+    const a = Object.assign({}, answer, { layers });
+    if (answer.noisy) { a.noisy = normAnswer(answer.noisy); a.noisy.flat = flatF64(answer.noisy.points, 2); }
+    return a;
+  }
+
+  // The points as a flat Float64Array, cached per points array.
+  const flatCache = { of: null, flat: null };
+  function flatPoints() {
+    if (flatCache.of !== state.points) { flatCache.of = state.points; flatCache.flat = flatF64(state.points, 2); }
+    return flatCache.flat;
+  }
+  function toFlat(pairs) { return flatF64(pairs, 2); }
+  function pairsOf(flat) {
+    const out = [];
+    if (!flat) return out;
+    for (let k = 0; k + 1 < flat.length; k += 2) out.push([flat[k], flat[k + 1]]);
+    return out;
+  }
+
   let debounceTimer = null;
   function changed(immediate) {
     state.dirty = true;
+    state.version++;
     clearTimeout(debounceTimer);
     if (immediate) send();
     else debounceTimer = setTimeout(send, DEBOUNCE_MS);
@@ -176,37 +253,50 @@
     s.dataset.state = kind;
   }
 
+  function radiusMessage() {
+    return "error: CRWN radius " + JSON.stringify(state.radiusError) + " is not a positive number (leave it blank for the default); nothing sent";
+  }
+
+  function optionsKey() {
+    return JSON.stringify([state.mode, state.hull, state.radius]);
+  }
+
   async function send() {
     if (state.inFlight || !state.dirty) return;
     state.dirty = false;
+    if (state.radiusError !== null) { setStatus(radiusMessage(), "error"); return; }
+    const points = state.points;
+    let c = state.cache;
+    if (!c || c.points !== points || c.key !== optionsKey() || state.mode === "crwn") {
+      c = state.cache = { points, key: optionsKey(), layers: {}, table: {}, errors: {}, hierarchy: null, meta: null, noisy: null };
+    }
+    const names = layerNames().filter((n) => !(n in c.layers) && !(n in c.errors));
+    const wantH = state.hierarchy && !c.hierarchy;
+    if (c.meta && names.length === 0 && !wantH) { applyCache(c, null); return; }
     state.inFlight = true;
     const seq = ++state.seq;
-    const points = state.points;
     setStatus("computing… (" + points.length + " points)", "busy");
     try {
       const t0 = performance.now();
-      const body = JSON.stringify(requestBody());
+      const body = JSON.stringify(requestBody(names, wantH));
       const t1 = performance.now();
-      const res = await fetch("/api/compute", {
-        method: "POST",
-        headers: { "Content-Type": "application/json" },
-        body,
-      });
+      const res = await fetch("/api/compute", { method: "POST", headers: { "Content-Type": "application/json" }, body });
       const text = await res.text();
       const t2 = performance.now();
-      const answer = JSON.parse(text);
+      const raw = JSON.parse(text);
+      if (!res.ok) throw new Error(raw.error || res.statusText);
+      const answer = normAnswer(raw);
       const t3 = performance.now();
       // Where the time of one change goes (shown in the summary line).
-      state.timing = { encode_ms: t1 - t0, server_ms: t2 - t1, decode_ms: t3 - t2, bytes_sent: body.length, bytes_received: text.length };
-      if (!res.ok) throw new Error(answer.error || res.statusText);
-      state.result = answer;
-      state.resultFor = points;
+      state.timing = { encode_ms: t1 - t0, server_ms: t2 - t1, decode_ms: t3 - t2, bytes_sent: body.length, bytes_received: text.length, started: t0 };
+      c.meta = { n: answer.n, distinct: answer.distinct, duplicates: answer.duplicates, triangulate_s: answer.triangulate_s, triangulation_cached: answer.triangulation_cached };
+      Object.assign(c.layers, answer.layers);
+      for (const row of answer.table || []) c.table[row.layer] = row;
+      Object.assign(c.errors, answer.errors || {});
+      if (answer.hierarchy) c.hierarchy = answer.hierarchy;
+      if (answer.noisy) c.noisy = answer.noisy;
       state.lastError = null;
-      if (!walk.timer) state.walkStep = crwnCircles();
-      updateWalkControls();
-      const ms = (performance.now() - t0).toFixed(0);
-      const errs = Object.entries(answer.errors || {});
-      setStatus(errs.length ? "done with errors" : "ready (" + ms + " ms)", errs.length ? "error" : "idle");
+      applyCache(c, t0);
     } catch (e) {
       state.lastError = String(e.message || e);
       setStatus("error: " + state.lastError, "error");
@@ -219,6 +309,29 @@
     }
   }
 
+  // The answer for the visible layers, from the cache.
+  function applyCache(c, t0) {
+    const names = layerNames();
+    const errors = {};
+    for (const n of names) if (n in c.errors) errors[n] = c.errors[n];
+    state.result = Object.assign({}, c.meta, {
+      layers: c.layers,
+      table: names.filter((n) => n in c.table).map((n) => c.table[n]),
+      errors,
+      hierarchy: state.hierarchy ? c.hierarchy : null,
+      noisy: state.mode === "crwn" ? c.noisy : null,
+    });
+    state.resultFor = c.points;
+    state.version++;
+    if (!walk.timer) state.walkStep = crwnCircles();
+    updateWalkControls();
+    updateTable();
+    const ms = t0 === null ? "cached" : (performance.now() - t0).toFixed(0) + " ms";
+    const errs = Object.entries(errors);
+    setStatus(errs.length ? "done with errors" : "ready (" + ms + ")", errs.length ? "error" : "idle");
+    draw();
+  }
+
   // The answer belongs to the current points while nobody has changed them
   // since (edges index the points; after a move the indices still match, after
   // a delete they do not).
@@ -227,47 +340,61 @@
   }
 
   // ---- drawing -----------------------------------------------------------------
-  function ctxOf(panel) {
+  // The main panel is drawn into an off-screen canvas (`base`) holding every
+  // layer and the points; a frame copies it to the screen and adds the hover
+  // ring. While the view is dragged (panning), frames only copy it shifted
+  // (a few ms at any size); the full drawing is redone when the content, the
+  // zoom or the size changes, and when the pan ends.
+  const base = { canvas: document.createElement("canvas"), key: null, cx: 0, cy: 0 };
+
+  function ctxOf(panel, canvas) {
     const dpr = window.devicePixelRatio || 1;
-    const ctx = panel.canvas.getContext("2d");
+    const c = canvas || panel.canvas;
+    if (canvas && (canvas.width !== panel.canvas.width || canvas.height !== panel.canvas.height)) {
+      canvas.width = panel.canvas.width;
+      canvas.height = panel.canvas.height;
+    }
+    const ctx = c.getContext("2d");
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.clearRect(0, 0, panel.w, panel.h);
     return ctx;
   }
 
-  // Strokes every edge of `edges` (one path) and returns the list it stroked.
-  // The transform is inlined: at 10^5 edges, no allocation per edge.
-  function strokeEdges(ctx, panel, pts, edges, color, width, dash) {
+  // Strokes every edge of the flat pair list `E` over the flat coordinates
+  // `P` (one path) and returns `E`. No allocation per edge.
+  function strokeEdges(ctx, panel, P, E, color, width, dash) {
     const s = view.scale, ox = panel.w / 2 - view.cx * s, oy = panel.h / 2 + view.cy * s;
     ctx.beginPath();
-    for (let k = 0; k < edges.length; k++) {
-      const a = pts[edges[k][0]], b = pts[edges[k][1]];
-      ctx.moveTo(a[0] * s + ox, oy - a[1] * s);
-      ctx.lineTo(b[0] * s + ox, oy - b[1] * s);
+    for (let k = 0; k + 1 < E.length; k += 2) {
+      const a = 2 * E[k], b = 2 * E[k + 1];
+      ctx.moveTo(P[a] * s + ox, oy - P[a + 1] * s);
+      ctx.lineTo(P[b] * s + ox, oy - P[b + 1] * s);
     }
     ctx.strokeStyle = color;
     ctx.lineWidth = width;
     ctx.setLineDash(dash || []);
     ctx.stroke();
     ctx.setLineDash([]);
-    return edges;
+    return E;
   }
 
-  function drawPoints(ctx, panel, pts, color, r) {
+  // Points given flat (Float64Array x0, y0, x1, y1, ...).
+  function drawPoints(ctx, panel, P, color, r) {
     const s = view.scale, ox = panel.w / 2 - view.cx * s, oy = panel.h / 2 + view.cy * s;
     const W = panel.w + 5, H = panel.h + 5;
     ctx.fillStyle = color;
     ctx.beginPath();
-    if (pts.length > 20000) {
-      for (let k = 0; k < pts.length; k++) {
-        const x = pts[k][0] * s + ox, y = oy - pts[k][1] * s;
+    const n = P.length / 2;
+    if (n > 20000) {
+      for (let k = 0; k < P.length; k += 2) {
+        const x = P[k] * s + ox, y = oy - P[k + 1] * s;
         if (x > -5 && y > -5 && x < W && y < H) ctx.rect(x - 1, y - 1, 2, 2);
       }
       ctx.fill();
       return;
     }
-    for (let k = 0; k < pts.length; k++) {
-      const x = pts[k][0] * s + ox, y = oy - pts[k][1] * s;
+    for (let k = 0; k < P.length; k += 2) {
+      const x = P[k] * s + ox, y = oy - P[k + 1] * s;
       if (x < -5 || y < -5 || x > W || y > H) continue;
       ctx.moveTo(x + r, y);
       ctx.arc(x, y, r, 0, 2 * Math.PI);
@@ -276,44 +403,48 @@
   }
 
   function drawVoronoi(ctx, panel, vor) {
-    const far = (Math.hypot(panel.w, panel.h) / view.scale) * 2;
-    const c = [view.cx, view.cy];
+    const s = view.scale, ox = panel.w / 2 - view.cx * s, oy = panel.h / 2 + view.cy * s;
+    const far = (Math.hypot(panel.w, panel.h) / s) * 2;
+    const V = vor.vertices, E = vor.edges, R = vor.rays;
     ctx.beginPath();
-    for (const [a, b] of vor.edges) {
-      const p = toScreen(vor.vertices[a], panel), q = toScreen(vor.vertices[b], panel);
-      ctx.moveTo(p[0], p[1]);
-      ctx.lineTo(q[0], q[1]);
+    for (let k = 0; k + 1 < E.length; k += 2) {
+      const a = 2 * E[k], b = 2 * E[k + 1];
+      ctx.moveTo(V[a] * s + ox, oy - V[a + 1] * s);
+      ctx.lineTo(V[b] * s + ox, oy - V[b + 1] * s);
     }
     // A ray is drawn to a far point outside the view (for drawing only: the
     // data is a vertex and a direction, never a made-up vertex).
-    for (const [a, dx, dy] of vor.rays) {
-      const v = vor.vertices[a];
-      const len = Math.hypot(dx, dy) || 1;
-      const t = (far + Math.hypot(v[0] - c[0], v[1] - c[1])) / len;
-      const p = toScreen(v, panel), q = toScreen([v[0] + t * dx, v[1] + t * dy], panel);
-      ctx.moveTo(p[0], p[1]);
-      ctx.lineTo(q[0], q[1]);
+    for (let k = 0; k + 2 < R.length; k += 3) {
+      const a = 2 * R[k], dx = R[k + 1], dy = R[k + 2];
+      const vx = V[a], vy = V[a + 1];
+      const t = (far + Math.hypot(vx - view.cx, vy - view.cy)) / (Math.hypot(dx, dy) || 1);
+      ctx.moveTo(vx * s + ox, oy - vy * s);
+      ctx.lineTo((vx + t * dx) * s + ox, oy - (vy + t * dy) * s);
     }
     for (const [px, py, dx, dy] of vor.lines || []) {
-      const len = Math.hypot(dx, dy) || 1;
-      const t = (far + Math.hypot(px - c[0], py - c[1])) / len;
-      const p = toScreen([px - t * dx, py - t * dy], panel), q = toScreen([px + t * dx, py + t * dy], panel);
-      ctx.moveTo(p[0], p[1]);
-      ctx.lineTo(q[0], q[1]);
+      const t = (far + Math.hypot(px - view.cx, py - view.cy)) / (Math.hypot(dx, dy) || 1);
+      ctx.moveTo((px - t * dx) * s + ox, oy - (py - t * dy) * s);
+      ctx.lineTo((px + t * dx) * s + ox, oy - (py + t * dy) * s);
     }
     ctx.strokeStyle = layerOf("voronoi").color;
     ctx.lineWidth = 1;
     ctx.stroke();
-    drawPoints(ctx, panel, vor.vertices, layerOf("voronoi").color, 1.5);
+    drawPoints(ctx, panel, V, layerOf("voronoi").color, 1.5);
   }
 
   function layerOf(key) {
     return LAYERS.find((l) => l.key === key);
   }
 
+  // CR's deleted edges, last of all: a white underlay, then red dashes.
+  function drawDeleted(ctx, panel, P, cr) {
+    strokeEdges(ctx, panel, P, cr.deletedEdges, "#ffffff", 3.5);
+    return strokeEdges(ctx, panel, P, cr.deletedEdges, DELETED_COLOR, 1.5, [5, 4]);
+  }
+
   // Draws the graph layers of one answer (`layers`) on one panel; returns the
-  // edge lists stroked.
-  function drawLayers(ctx, panel, pts, layers, keys) {
+  // edge lists stroked (flat pairs).
+  function drawLayers(ctx, panel, P, layers, keys) {
     const drawn = {};
     for (const l of LAYERS) {
       if (!keys.includes(l.key)) continue;
@@ -321,11 +452,10 @@
       if (!out) continue;
       if (l.key === "voronoi") { drawVoronoi(ctx, panel, out); drawn.voronoi = out.edges; continue; }
       if (l.key === "crwn") continue; // drawn by drawCrwn
-      if (l.key === "cr") {
-        drawn["cr-deleted"] = strokeEdges(ctx, panel, pts, out.deleted.map((d) => [d[0], d[1]]), DELETED_COLOR, 1.5, [5, 4]);
-      }
-      drawn[l.key] = strokeEdges(ctx, panel, pts, out.edges, l.color, l.width);
+      drawn[l.key] = strokeEdges(ctx, panel, P, out.edges, l.color, l.width);
     }
+    const cr = keys.includes("cr") && layers.cr;
+    if (cr) drawn["cr-deleted"] = drawDeleted(ctx, panel, P, cr);
     return drawn;
   }
 
@@ -337,10 +467,10 @@
     const k = Math.min(state.walkStep, total);
     const done = [];
     for (let s = 0; s < k - 1; s++) for (const i of crwn.circles[s].inside) done.push(noisyPts[i]);
-    drawPoints(ctx, panel, done, "#e4e4e4", 2);
+    drawPoints(ctx, panel, toFlat(done), "#e4e4e4", 2);
     if (k > 0 && k < total) {
       const cur = crwn.circles[k - 1];
-      drawPoints(ctx, panel, cur.inside.map((i) => noisyPts[i]), "#d00", 2.5);
+      drawPoints(ctx, panel, toFlat(cur.inside.map((i) => noisyPts[i])), "#d00", 2.5);
     }
     ctx.lineWidth = 1;
     for (let s = 0; s < k; s++) {
@@ -355,10 +485,10 @@
       ctx.globalAlpha = 1;
     }
     if (k === total) {
-      drawn.crwn = strokeEdges(ctx, panel, crwn.points, crwn.edges, layerOf("crwn").color, 2.5);
-      drawPoints(ctx, panel, crwn.points, FILTERED_COLOR, 3);
+      drawn.crwn = strokeEdges(ctx, panel, crwn.flat, crwn.edges, layerOf("crwn").color, 2.5);
+      drawPoints(ctx, panel, crwn.flat, FILTERED_COLOR, 3);
     } else {
-      drawPoints(ctx, panel, crwn.circles.slice(0, k).map((c) => c.pick).filter((p) => p), FILTERED_COLOR, 3);
+      drawPoints(ctx, panel, toFlat(crwn.circles.slice(0, k).map((c) => c.pick).filter((p) => p)), FILTERED_COLOR, 3);
     }
   }
 
@@ -370,23 +500,50 @@
 
   function drawNow() {
     const started = performance.now();
-    drawFrame();
-    if (state.timing) state.timing.draw_ms = performance.now() - started;
+    const kind = drawFrame();
+    const ms = performance.now() - started;
+    if (state.timing) state.timing.draw_ms = ms;
+    state.frames.push({ kind, ms });
+    if (state.frames.length > 400) state.frames.splice(0, state.frames.length - 400);
+    if (kind === "full") state.lastDrawAt = performance.now();
   }
 
-  function drawFrame() {
+  // The main panel's content, drawn into `base` at the current view.
+  function drawBase() {
     const keys = [...state.on];
     const main = panels.main;
-    const ctx = ctxOf(main);
+    const ctx = ctxOf(main, base.canvas);
     const ok = resultMatches();
     const res = state.result;
+    const P = flatPoints();
     state.drawn = {};
-    if (ok) state.drawn = drawLayers(ctx, main, state.points, res.layers, keys);
+    if (ok) state.drawn = drawLayers(ctx, main, P, res.layers, keys);
     if (ok && state.mode !== "crwn" && state.on.has("crwn") && res.layers.crwn) {
       drawCrwn(ctx, main, state.points, res.layers.crwn, state.drawn);
     }
-    drawPoints(ctx, main, state.points, "#222", 3);
-    if (hover.point !== null && hover.panel === "main") {
+    drawPoints(ctx, main, P, "#222", 3);
+  }
+
+  function drawFrame() {
+    const main = panels.main;
+    const dpr = window.devicePixelRatio || 1;
+    const key = [state.version, view.scale, main.w, main.h, dpr, state.walkStep, state.mode].join(" ");
+    const panning = !!drag && drag.kind === "pan";
+    let kind = "blit";
+    if (base.key !== key || (!panning && (base.cx !== view.cx || base.cy !== view.cy))) {
+      drawBase();
+      base.key = key;
+      base.cx = view.cx;
+      base.cy = view.cy;
+      kind = "full";
+    }
+    const ctx = main.canvas.getContext("2d");
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, main.canvas.width, main.canvas.height);
+    const dx = Math.round((base.cx - view.cx) * view.scale * dpr), dy = Math.round((view.cy - base.cy) * view.scale * dpr);
+    ctx.drawImage(base.canvas, dx, dy);
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    if (hover.point !== null && hover.panel === "main" && state.points[hover.point]) {
       const [x, y] = toScreen(state.points[hover.point], main);
       ctx.beginPath(); ctx.arc(x, y, 6, 0, 2 * Math.PI);
       ctx.strokeStyle = "#d00"; ctx.lineWidth = 1.5; ctx.stroke();
@@ -396,9 +553,11 @@
       : state.points.length + " points";
     const main_ds = main.canvas.dataset;
     main_ds.points = String(state.points.length);
-    main_ds.crEdges = state.drawn.cr ? String(state.drawn.cr.length) : "";
+    main_ds.crEdges = state.drawn.cr ? String(state.drawn.cr.length / 2) : "";
 
-    if (state.mode !== "crwn") return;
+    if (state.mode !== "crwn") return kind;
+    const ok = resultMatches();
+    const res = state.result;
     const noisy = panels.noisy;
     const nctx = ctxOf(noisy);
     state.drawnNoisy = {};
@@ -406,16 +565,17 @@
       // The reference reconstruction, faint, for comparison.
       if (res.layers.cr) {
         nctx.globalAlpha = 0.25;
-        strokeEdges(nctx, noisy, state.points, res.layers.cr.edges, "#27ae60", 3);
+        strokeEdges(nctx, noisy, flatPoints(), res.layers.cr.edges, "#27ae60", 3);
         nctx.globalAlpha = 1;
       }
       const crwn = res.noisy.layers.crwn;
       const k = crwn ? Math.min(state.walkStep, crwn.circles.length) : 0;
       // Before the walk reaches a point it is grey; drawCrwn repaints the discarded ones.
-      drawPoints(nctx, noisy, res.noisy.points, "#888", 2);
+      drawPoints(nctx, noisy, res.noisy.flat, "#888", 2);
       if (crwn) drawCrwn(nctx, noisy, res.noisy.points, crwn, state.drawnNoisy);
       $("walk-step-value").textContent = k + "/" + (crwn ? crwn.circles.length : 0);
     }
+    return kind;
   }
 
   // ---- table --------------------------------------------------------------------
@@ -453,6 +613,11 @@
       (tm.bytes_sent / 1e6).toFixed(2) + " MB sent, " + (tm.bytes_received / 1e6).toFixed(2) + " MB received).";
     for (const [k, m] of errs) text += " " + k + ": " + m + ".";
     $("summary").textContent = text;
+    // The radius CRWN used, as the server answers it.
+    const cw = currentCrwn();
+    $("radius-used").textContent = cw && typeof cw.radius === "number"
+      ? "used: " + fmt(cw.radius) + (typeof cw.rho === "number" ? " (rho " + fmt(cw.rho) + ")" : "")
+      : state.radius === null ? "default" : "";
     const list = $("hierarchy-list");
     list.textContent = "";
     const h = res.hierarchy;
@@ -470,7 +635,7 @@
     }
   }
   function fmt(x) {
-    if (x === null || x === undefined) return "∞";
+    if (x === null || x === undefined || x === Infinity) return "∞";
     return Math.abs(x) >= 1e5 || (Math.abs(x) < 1e-3 && x !== 0) ? x.toExponential(4) : x.toFixed(4);
   }
 
@@ -495,13 +660,14 @@
     const cr = state.result.layers.cr;
     if (!cr) return null;
     let best = null, bd = 5 * 5;
-    for (const d of cr.deleted) {
-      const a = toScreen(state.points[d[0]], panel), b = toScreen(state.points[d[1]], panel);
+    const D = cr.deleted;
+    for (let k = 0; k + 4 < D.length; k += 5) {
+      const a = toScreen(state.points[D[k]], panel), b = toScreen(state.points[D[k + 1]], panel);
       const vx = b[0] - a[0], vy = b[1] - a[1];
       const t = Math.max(0, Math.min(1, ((sx - a[0]) * vx + (sy - a[1]) * vy) / (vx * vx + vy * vy || 1)));
       const ex = a[0] + t * vx - sx, ey = a[1] + t * vy - sy;
       const dist = ex * ex + ey * ey;
-      if (dist < bd) { bd = dist; best = d; }
+      if (dist < bd) { bd = dist; best = Array.from(D.subarray(k, k + 5)); }
     }
     return best;
   }
@@ -547,6 +713,7 @@
       view.cx += before[0] - after[0];
       view.cy += before[1] - after[1];
       view.fitted = true;
+      view.auto = false;
       draw();
     }, { passive: false });
   }
@@ -569,6 +736,7 @@
       view.cx = drag.cx - (sx - drag.x0) / view.scale;
       view.cy = drag.cy + (sy - drag.y0) / view.scale;
       view.fitted = true;
+      view.auto = false;
       draw();
     }
   });
@@ -582,6 +750,8 @@
       addPoint(toWorld(sx, sy, panel));
     } else if (d.kind === "point" && d.moved) {
       changed(true);
+    } else if (d.kind === "pan") {
+      draw(); // the full drawing at the new place
     }
   });
 
@@ -600,10 +770,16 @@
     const tip = $("tooltip");
     if (!d || !ev) { tip.hidden = true; return; }
     tip.hidden = false;
-    tip.style.left = ev.clientX + 14 + "px";
-    tip.style.top = ev.clientY + 10 + "px";
     tip.textContent = "deleted edge " + d[0] + "–" + d[1] + "\n|p_i p_j| = " + fmt(d[2]) +
       "\nd_i = " + fmt(d[3]) + "\nd_j = " + fmt(d[4]) + "\nmax(d_i, d_j) < |p_i p_j|";
+    // Beside the pointer, flipped to its other side where the window ends.
+    const r = tip.getBoundingClientRect();
+    const W = document.documentElement.clientWidth, H = document.documentElement.clientHeight;
+    let x = ev.clientX + 14, y = ev.clientY + 10;
+    if (x + r.width > W - 2) x = ev.clientX - 14 - r.width;
+    if (y + r.height > H - 2) y = ev.clientY - 10 - r.height;
+    tip.style.left = Math.max(2, Math.min(x, W - r.width - 2)) + "px";
+    tip.style.top = Math.max(2, Math.min(y, H - r.height - 2)) + "px";
   }
 
   function addPoint(p) {
@@ -714,6 +890,7 @@
 
   async function importText(text) {
     setStatus("importing…", "busy");
+    state.pending++;
     try {
       const res = await fetch("/api/import", { method: "POST", headers: { "Content-Type": "text/plain" }, body: text });
       const answer = await res.json();
@@ -721,6 +898,8 @@
       setPoints(answer.points, true);
     } catch (e) {
       setStatus("import error: " + (e.message || e), "error");
+    } finally {
+      state.pending--;
     }
   }
 
@@ -729,6 +908,7 @@
     const eps = $("preset-eps").value.trim();
     if (eps !== "") body.eps = Number(eps);
     setStatus("sampling…", "busy");
+    state.pending++;
     try {
       const res = await fetch("/api/preset", { method: "POST", headers: { "Content-Type": "application/json" }, body: JSON.stringify(body) });
       const answer = await res.json();
@@ -736,6 +916,8 @@
       setPoints(answer.points, true);
     } catch (e) {
       setStatus("preset error: " + (e.message || e), "error");
+    } finally {
+      state.pending--;
     }
   }
 
@@ -756,11 +938,18 @@
         const o = res.layers[responseKey(l.key)];
         if (!o) continue;
         if (l.key === "voronoi") {
-          for (const [a, b] of o.edges) line(o.vertices[a], o.vertices[b], l.color, 1);
+          const V = pairsOf(o.vertices);
+          for (const [a, b] of pairsOf(o.edges)) line(V[a], V[b], l.color, 1);
           continue;
         }
-        if (l.key === "cr") for (const d of o.deleted) line(state.points[d[0]], state.points[d[1]], DELETED_COLOR, 1.5, true);
-        if (o.edges) for (const [i, j] of o.edges) line(state.points[i], state.points[j], l.color, l.width);
+        if (l.key === "crwn") continue;
+        if (o.edges) for (const [i, j] of pairsOf(o.edges)) line(state.points[i], state.points[j], l.color, l.width);
+      }
+      if (state.on.has("cr") && res.layers.cr) {
+        for (const [i, j] of pairsOf(res.layers.cr.deletedEdges)) {
+          line(state.points[i], state.points[j], "#ffffff", 3.5);
+          line(state.points[i], state.points[j], DELETED_COLOR, 1.5, true);
+        }
       }
     }
     for (const p of state.points) {
@@ -812,7 +1001,17 @@
     $("hull").addEventListener("change", () => { state.hull = $("hull").value; changed(true); });
     $("radius").addEventListener("change", () => {
       const t = $("radius").value.trim();
-      state.radius = t === "" ? null : Number(t);
+      const x = Number(t);
+      if (t === "") {
+        state.radius = null; // the server's default
+        state.radiusError = null;
+      } else if (/^\+?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/.test(t) && isFinite(x) && x > 0) {
+        state.radius = x;
+        state.radiusError = null;
+      } else {
+        state.radiusError = t;
+      }
+      $("radius").classList.toggle("bad", state.radiusError !== null);
       changed(true);
     });
     const noiseField = (id, field) => $(id).addEventListener("change", () => { state.noise[field] = Number($(id).value); changed(true); });
@@ -843,7 +1042,7 @@
       download("points.txt", "text/plain", t);
     });
     $("export-svg").addEventListener("click", exportSvg);
-    window.addEventListener("resize", resize);
+    window.addEventListener("resize", onWindowResize);
     resize();
     syncControls();
     loadInfo();
@@ -860,7 +1059,12 @@
     fit,
     toScreen: (p) => toScreen(p, panels.main),
     // True when no request is pending and the last answer is drawn.
-    idle: () => state.info !== null && !state.inFlight && !state.dirty && state.answered === state.seq && frame === null,
+    // (A preset being sampled or a file being imported is not idle.)
+    idle: () => state.info !== null && state.pending === 0 && !state.inFlight && !state.dirty &&
+      state.answered === state.seq && frame === null,
+    // The edges a layer was drawn with in the last full frame, as [i, j]
+    // pairs (`cr-deleted` too); `noisy` for the CRWN panel.
+    drawn: (key, noisy) => pairsOf((noisy ? state.drawnNoisy : state.drawn)[key]),
     // Draws now (not at the next animation frame).
     drawNow: () => drawNow(),
   };
