@@ -107,6 +107,17 @@ class WebDriver:
     def js(self, script, *args):
         return self.call("POST", self.s("/execute/sync"), {"script": script, "args": list(args)})
 
+    def js_async(self, script, *args):
+        return self.call("POST", self.s("/execute/async"), {"script": script, "args": list(args)})
+
+    def window(self, width, height):
+        self.call("POST", self.s("/window/rect"), {"width": width, "height": height})
+
+    def move(self, x, y):
+        self.call("POST", self.s("/actions"), {"actions": [{
+            "type": "pointer", "id": "mouse", "parameters": {"pointerType": "mouse"},
+            "actions": [{"type": "pointerMove", "duration": 0, "origin": "viewport", "x": int(x), "y": int(y)}]}]})
+
     def find(self, css):
         v = self.call("POST", self.s("/element"), {"using": "css selector", "value": css})
         return next(iter(v.values()))
@@ -398,7 +409,195 @@ def run(args, procs, tmp):
     expect(svg.startswith("<svg") and svg.count("<circle") == 80,
            "Export SVG draws the 80 preset points (CR has %d edges)" % cr_now)
     wd.screenshot(os.path.join(args.out, "preset.png"))
+    issue17(wd, args, plan_text=text)
     log("screenshots in " + os.path.abspath(args.out))
+
+
+# Pixels along the middle of every deleted CR edge: red dashes, white gaps,
+# nothing of the layer beneath (issue 17 item 5: CR over the RNG drew the
+# deleted edges purple).
+DELETED_PIXELS = """
+const pts = window.lune.state.points;
+const ctx = document.getElementById('canvas-main').getContext('2d');
+const dpr = window.devicePixelRatio || 1;
+const out = [];
+for (const [i, j] of window.lune.drawn('cr-deleted')) {
+  const a = window.lune.toScreen(pts[i]), b = window.lune.toScreen(pts[j]);
+  let red = 0, other = 0;
+  for (let k = 0; k <= 60; k++) {
+    const t = 0.25 + 0.5 * k / 60;
+    const x = Math.round((a[0] + t * (b[0] - a[0])) * dpr), y = Math.round((a[1] + t * (b[1] - a[1])) * dpr);
+    const d = ctx.getImageData(x, y, 1, 1).data;
+    if (d[0] > 150 && d[0] > d[1] + 50 && d[0] > d[2] + 50) red++;
+    else if (d[2] > d[0] + 30 || (d[0] < 120 && d[1] < 120 && d[2] < 120)) other++;
+  }
+  out.push([i, j, red, other, Math.hypot(b[0] - a[0], b[1] - a[1])]);
+}
+return out;
+"""
+
+
+def issue17(wd, args, plan_text):
+    """Issue 17 item 5: each item of the page, checked in the browser."""
+    wd.js("window.lune.setPoints(arguments[0]);",
+          [[float(t) for t in l.split()] for l in plan_text.splitlines() if l.strip()])
+    wait_idle(wd)
+    # Colours: every layer its own, none the deleted edges' red.
+    layers = wd.js("return window.lune.layers();")
+    colours = [l["color"].lower() for l in layers]
+    expect(len(set(colours)) == len(colours),
+           "every layer has its own colour (%s)" % ", ".join("%s %s" % (l["key"], l["color"]) for l in layers))
+    # CR over the RNG (and the Delaunay edges): the deleted edges stay dashed red.
+    wd.js("for (const k of ['delaunay', 'rng', 'cr']) if (!window.lune.state.on.has(k)) window.lune.toggle(k);")
+    wait_idle(wd)
+    px = wd.js(DELETED_PIXELS)
+    expect(len(px) > 0 and all((r >= 10 or l < 30) and o == 0 for _, _, r, o, l in px),
+           "the %d deleted edges are dashed red over the RNG and Delaunay, no blue or dark pixel "
+           "in their middle half (red, other pixels, length: %s)" % (
+               len(px), [(r, o, round(l)) for _, _, r, o, l in px][:8]))
+    wd.screenshot(os.path.join(args.out, "cr-over-rng.png"))
+
+    # The canvas keeps its size as table rows appear; points stay put.
+    wd.window(1600, 1200)
+    wait_idle(wd)
+    wd.js("for (const k of [...window.lune.state.on]) window.lune.toggle(k);")
+    wait_idle(wd)
+    before = wd.js("const r = document.getElementById('canvas-main').getBoundingClientRect();"
+                   "return [r.width, r.height, window.lune.toScreen(window.lune.state.points[3])];")
+    wd.js("for (const l of window.lune.layers()) if (l.key !== 'cr-deleted' && l.key !== 'crwn') window.lune.toggle(l.key);")
+    wait_idle(wd)
+    after = wd.js("const r = document.getElementById('canvas-main').getBoundingClientRect();"
+                  "return [r.width, r.height, window.lune.toScreen(window.lune.state.points[3]),"
+                  "document.querySelectorAll('#table tbody tr').length];")
+    expect(after[3] >= 10 and before[:2] == after[:2] and before[2] == after[2],
+           "at 1600x1200 the canvas stays %.0fx%.0f px and a point stays at %s with %d table rows (was %s)" % (
+               after[0], after[1], after[2], after[3], before))
+    wd.js("for (const k of [...window.lune.state.on]) window.lune.toggle(k);")
+    wait_idle(wd)
+
+    # 1024x768: a big canvas, and the points fitted again.
+    wd.window(1024, 768)
+    time.sleep(0.5)
+    wait_idle(wd)
+    geo = wd.js("""const r = document.getElementById('canvas-main').getBoundingClientRect();
+      const s = window.lune.state.points.map(p => window.lune.toScreen(p));
+      const xs = s.map(p => p[0]), ys = s.map(p => p[1]);
+      return [r.width, r.height, Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys),
+              window.innerWidth, window.innerHeight];""")
+    w, h, x0, x1, y0, y1, iw, ih = geo
+    inside = x0 >= 0 and y0 >= 0 and x1 <= w and y1 <= h
+    fills = max((x1 - x0) / w, (y1 - y0) / h) >= 0.85
+    expect(w >= iw - 330 and h >= ih - 80 and inside and fills,
+           "at 1024x768 (viewport %dx%d) the canvas is %.0fx%.0f px and the points are refit "
+           "(x %.0f..%.0f, y %.0f..%.0f)" % (iw, ih, w, h, x0, x1, y0, y1))
+    wd.screenshot(os.path.join(args.out, "1024x768.png"))
+    wd.window(1400, 1000)
+    time.sleep(0.5)
+    wait_idle(wd)
+
+    # A radius of `abc`: an error on the status line, and no request.
+    seq = wd.js("return window.lune.state.seq;")
+    wd.js("const r = document.getElementById('radius'); r.value = 'abc';"
+          "r.dispatchEvent(new Event('change'));")
+    wait_idle(wd)
+    st = wd.js("const s = document.getElementById('status'); return [s.dataset.state, s.textContent, window.lune.state.seq];")
+    expect(st[0] == "error" and "abc" in st[1] and st[2] == seq,
+           "radius `abc` is an error (%r) and sends nothing (%d requests before, %d after)" % (st[1], seq, st[2]))
+    wd.js("const r = document.getElementById('radius'); r.value = '';"
+          "r.dispatchEvent(new Event('change')); window.lune.toggle('crwn');")
+    wait_idle(wd)
+    used = wd.js("return [document.getElementById('status').dataset.state, document.getElementById('radius-used').textContent];")
+    expect(used[0] == "idle" and used[1].startswith("used: "),
+           "a blank radius sends the default, and the page shows the radius used (%r)" % used[1])
+    wd.js("window.lune.toggle('crwn');")
+    wait_idle(wd)
+
+    # idle() is false while a preset is being sampled.
+    busy = wd.js("document.getElementById('preset-n').value = '300';"
+                 "document.getElementById('preset-load').click(); return window.lune.idle();")
+    expect(busy is False, "idle() is false while a preset is sampled (it said %r)" % busy)
+    wait_for(lambda: wd.js("return window.lune.state.points.length === 300 && window.lune.idle();"), "the preset")
+
+    # The tooltip stays inside the window, at its bottom-right corner too.
+    wd.js("window.lune.setPoints(arguments[0]);",
+          [[float(t) for t in l.split()] for l in plan_text.splitlines() if l.strip()])
+    wait_idle(wd)
+    wd.js("window.lune.toggle('cr');")
+    wait_idle(wd)
+    spot = wd.js("""const [i, j] = window.lune.drawn('cr-deleted')[0];
+      const p = window.lune.state.points, v = window.lune.view;
+      const m = [(p[i][0] + p[j][0]) / 2, (p[i][1] + p[j][1]) / 2];
+      const c = document.getElementById('canvas-main').getBoundingClientRect();
+      const W = document.documentElement.clientWidth, H = document.documentElement.clientHeight;
+      const tx = Math.min(c.right, W) - 3 - c.left, ty = Math.min(c.bottom, H) - 3 - c.top;
+      v.cx = m[0] - (tx - c.width / 2) / v.scale; v.cy = m[1] + (ty - c.height / 2) / v.scale; v.auto = false;
+      window.lune.drawNow();
+      const s = window.lune.toScreen(m);
+      return [c.left + s[0], c.top + s[1], W, H];""")
+    wd.move(spot[0], spot[1])
+    tip = wait_for(lambda: wd.js("const t = document.getElementById('tooltip');"
+                                 "if (t.hidden) return null; const r = t.getBoundingClientRect();"
+                                 "return [r.left, r.top, r.right, r.bottom];"), "the tooltip", timeout=10)
+    expect(tip[0] >= 0 and tip[1] >= 0 and tip[2] <= spot[2] and tip[3] <= spot[3],
+           "the tooltip at the corner (%.0f, %.0f) stays inside the %dx%d window (%s)" % (
+               spot[0], spot[1], spot[2], spot[3], [round(t) for t in tip]))
+    wd.move(5, 5)
+
+    # The favicon is served (no 404).
+    status = wd.js_async("const done = arguments[arguments.length - 1];"
+                         "const link = document.querySelector('link[rel=icon]');"
+                         "Promise.all([fetch('/favicon.ico'), fetch(link ? link.href : '/none')])"
+                         ".then(rs => done(rs.map(r => r.status)));")
+    expect(status == [200, 200], "the favicon is served (/favicon.ico and the page's icon link: %s)" % status)
+
+    perf_100k(wd, args)
+
+
+def perf_100k(wd, args):
+    """10^5 points: every layer answers and is drawn in < 0.5 s; a pan draws
+    frames in <= 33 ms."""
+    wd.js("for (const k of [...window.lune.state.on]) window.lune.toggle(k);"
+          "document.getElementById('preset-curve').value = 'blob';"
+          "document.getElementById('preset-n').value = '100000';"
+          "document.getElementById('preset-eps').value = '';")
+    wd.click("#preset-load")
+    wait_for(lambda: wd.js("return window.lune.state.points.length === 100000 && window.lune.idle();"),
+             "the 10^5-point preset", timeout=120)
+    keys = [l["key"] for l in wd.js("return window.lune.layers();") if l["key"] not in ("cr-deleted", "crwn")]
+    times = {}
+    for k in keys:
+        t0 = wd.js("const t = performance.now(); window.lune.toggle(arguments[0]); return t;", k)
+        wait_for(lambda: wd.js("return window.lune.idle();"), "layer " + k, timeout=120)
+        info = wd.js("const s = window.lune.state; return [s.lastDrawAt - arguments[0], s.timing ? s.timing.bytes_received : 0,"
+                     "Object.keys(s.result.errors || {})];", t0)
+        times[k] = info
+        wd.js("window.lune.toggle(arguments[0]);", k)
+        wait_idle(wd)
+    log("10^5 points, layer -> answered and drawn (ms, bytes): " +
+        ", ".join("%s %.0f (%.1f MB)" % (k, v[0], v[1] / 1e6) for k, v in times.items()))
+    slow = {k: round(v[0]) for k, v in times.items() if v[0] >= 500 or v[2]}
+    expect(not slow, "at 10^5 points every layer is answered and drawn in < 0.5 s (slow or failed: %s)" % slow)
+    # Panning with the heaviest layers on.
+    wd.js("for (const k of ['delaunay', 'voronoi', 'rng']) window.lune.toggle(k);")
+    wait_idle(wd)
+    full = wd.js("const t = performance.now(); window.lune.state.version++; window.lune.drawNow();"
+                 "return performance.now() - t;")
+    c = wd.js("const r = document.getElementById('canvas-main').getBoundingClientRect(); return [r.left, r.top, r.width, r.height];")
+    free = wd.js("return window.lune.state.points.length;")
+    wd.js("window.lune.state.frames.length = 0;")
+    x0, y0 = c[0] + 4, c[1] + 4
+    wd.drag(x0, y0, x0 + 300, y0 + 200)
+    wait_idle(wd)
+    frames = wd.js("return window.lune.state.frames;")
+    held = wd.js("return window.lune.state.points.length;")
+    blits = sorted(f["ms"] for f in frames if f["kind"] == "blit")
+    expect(held == free and len(blits) >= 5,
+           "a drag on empty canvas pans (%d pan frames, %d points)" % (len(blits), held))
+    p90 = blits[int(0.9 * (len(blits) - 1))]
+    log("10^5 points with Delaunay, Voronoi, RNG: full redraw %.0f ms; pan frames median %.1f ms, p90 %.1f ms, max %.1f ms" % (
+        full, blits[len(blits) // 2], p90, blits[-1]))
+    expect(p90 <= 33, "panning at 10^5 points draws frames in <= 33 ms (p90 %.1f ms)" % p90)
+    wd.screenshot(os.path.join(args.out, "100k.png"))
 
 
 def diff(a, b):

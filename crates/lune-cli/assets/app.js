@@ -23,7 +23,7 @@
     gabriel: { label: "Gabriel", color: "#7fb3d5", width: 1.5 },
     rng: { label: "RNG", color: "#2a5db0", width: 1.5 },
     beta: { label: "beta-skeleton (lune)", color: "#8e44ad", width: 1.5 },
-    "beta-circle": { label: "beta-skeleton (circle)", color: "#c0392b", width: 1.5 },
+    "beta-circle": { label: "beta-skeleton (circle)", color: "#00acc1", width: 1.5 },
     nng: { label: "NNG", color: "#16a085", width: 2 },
     emst: { label: "EMST", color: "#27ae60", width: 2 },
     urquhart: { label: "Urquhart", color: "#7f8c8d", width: 1.5 },
@@ -32,6 +32,7 @@
     "conservative-crust": { label: "conservative crust", color: "#6c3483", width: 2 },
     cr: { label: "CR (Remove Edges)", color: "#111111", width: 2.5 },
     crwn: { label: "CRWN", color: "#0b6e4f", width: 2.5 },
+    curve: { label: "curve (lune)", color: "#795548", width: 2 },
   };
   const PALETTE = ["#1abc9c", "#e67e22", "#9b59b6", "#34495e", "#f1c40f", "#e84393"];
   // Layers the page draws over its own points only (new points are CRWN's alone here).
@@ -1065,6 +1066,8 @@
     // The edges a layer was drawn with in the last full frame, as [i, j]
     // pairs (`cr-deleted` too); `noisy` for the CRWN panel.
     drawn: (key, noisy) => pairsOf((noisy ? state.drawnNoisy : state.drawn)[key]),
+    // The layers and the colours they are drawn in (and CR's deleted edges').
+    layers: () => LAYERS.map((l) => ({ key: l.key, color: l.color })).concat([{ key: "cr-deleted", color: DELETED_COLOR }]),
     // Draws now (not at the next animation frame).
     drawNow: () => drawNow(),
   };
