@@ -184,10 +184,22 @@
   }
 
   // ---- the answer's arrays: base64 little-endian -> typed arrays ----------
+  const B64 = new Uint8Array(128);
+  "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/".split("").forEach((c, i) => { B64[c.charCodeAt(0)] = i; });
   function bytesOf(text) {
-    const bin = atob(text);
-    const out = new Uint8Array(bin.length);
-    for (let i = 0; i < bin.length; i++) out[i] = bin.charCodeAt(i);
+    if (Uint8Array.fromBase64) return Uint8Array.fromBase64(text).buffer;
+    const n = text.length;
+    const pad = text.endsWith("==") ? 2 : text.endsWith("=") ? 1 : 0;
+    const out = new Uint8Array((n / 4) * 3 - pad);
+    const m = out.length;
+    let j = 0;
+    for (let i = 0; i < n; i += 4) {
+      const v = (B64[text.charCodeAt(i)] << 18) | (B64[text.charCodeAt(i + 1)] << 12) |
+        (B64[text.charCodeAt(i + 2)] << 6) | B64[text.charCodeAt(i + 3)];
+      out[j++] = v >> 16;
+      if (j < m) out[j++] = (v >> 8) & 255;
+      if (j < m) out[j++] = v & 255;
+    }
     return out.buffer;
   }
   // Flat Uint32Array of pairs, from base64 or from JSON [[i, j], ...].
@@ -279,12 +291,18 @@
     setStatus("computing… (" + points.length + " points)", "busy");
     try {
       const t0 = performance.now();
-      const body = JSON.stringify(requestBody(names, wantH));
+      // The server keeps the point sets it triangulated: name it instead of
+      // sending 10^5 points again (409 if it has let it go: send them).
+      const useRef = !!c.pointsId && state.mode !== "crwn";
+      const req = requestBody(names, wantH);
+      if (useRef) { delete req.points; req.points_ref = c.pointsId; }
+      const body = JSON.stringify(req);
       const t1 = performance.now();
       const res = await fetch("/api/compute", { method: "POST", headers: { "Content-Type": "application/json" }, body });
       const text = await res.text();
       const t2 = performance.now();
       const raw = JSON.parse(text);
+      if (res.status === 409 && useRef) { c.pointsId = null; state.dirty = true; return; }
       if (!res.ok) throw new Error(raw.error || res.statusText);
       const answer = normAnswer(raw);
       const t3 = performance.now();
@@ -296,6 +314,7 @@
       Object.assign(c.errors, answer.errors || {});
       if (answer.hierarchy) c.hierarchy = answer.hierarchy;
       if (answer.noisy) c.noisy = answer.noisy;
+      if (answer.points_id) c.pointsId = answer.points_id;
       state.lastError = null;
       applyCache(c, t0);
     } catch (e) {
@@ -313,6 +332,11 @@
   // The answer for the visible layers, from the cache.
   function applyCache(c, t0) {
     const names = layerNames();
+    // A bounded cache: beyond 24 layers (a beta slider makes one per step),
+    // only the visible ones are kept.
+    if (Object.keys(c.layers).length > 24) {
+      for (const n of Object.keys(c.layers)) if (!names.includes(n)) { delete c.layers[n]; delete c.table[n]; }
+    }
     const errors = {};
     for (const n of names) if (n in c.errors) errors[n] = c.errors[n];
     state.result = Object.assign({}, c.meta, {
@@ -403,7 +427,7 @@
     ctx.fill();
   }
 
-  function drawVoronoi(ctx, panel, vor) {
+  function drawVoronoi(ctx, panel, vor, raysOnly) {
     const s = view.scale, ox = panel.w / 2 - view.cx * s, oy = panel.h / 2 + view.cy * s;
     const far = (Math.hypot(panel.w, panel.h) / s) * 2;
     const V = vor.vertices, E = vor.edges, R = vor.rays;
@@ -430,7 +454,7 @@
     ctx.strokeStyle = layerOf("voronoi").color;
     ctx.lineWidth = 1;
     ctx.stroke();
-    drawPoints(ctx, panel, V, layerOf("voronoi").color, 1.5);
+    if (!raysOnly) drawPoints(ctx, panel, V, layerOf("voronoi").color, 1.5);
   }
 
   function layerOf(key) {
@@ -509,6 +533,129 @@
     if (kind === "full") state.lastDrawAt = performance.now();
   }
 
+  // ---- large inputs: edges and points written into the pixels ------------
+  // Above LARGE points the canvas's own stroking (antialiased, one path per
+  // layer) takes a second per frame in a software-rendered browser; the
+  // layers' edges and the points are then drawn by a plain line walk into an
+  // ImageData (1 px lines, 2 px for layers of width >= 2; no antialiasing),
+  // tens of milliseconds for 3 * 10^5 edges. The few things drawn on top
+  // (Voronoi rays, CR's dashed deleted edges, CRWN) stay canvas strokes.
+  const LARGE = 20000;
+
+  function rgba(hex) {
+    const v = parseInt(hex.slice(1), 16);
+    return (0xff000000 | ((v & 0xff) << 16) | (v & 0xff00) | ((v >> 16) & 0xff)) >>> 0;
+  }
+
+  // Clips the segment to [0, W) x [0, H) (Liang–Barsky); null if outside.
+  function clip(x0, y0, x1, y1, W, H) {
+    let t0 = 0, t1 = 1;
+    const dx = x1 - x0, dy = y1 - y0;
+    for (const [p, q] of [[-dx, x0], [dx, W - 1 - x0], [-dy, y0], [dy, H - 1 - y0]]) {
+      if (p === 0) { if (q < 0) return null; continue; }
+      const r = q / p;
+      if (p < 0) { if (r > t1) return null; if (r > t0) t0 = r; } else { if (r < t0) return null; if (r < t1) t1 = r; }
+    }
+    return [x0 + t0 * dx, y0 + t0 * dy, x0 + t1 * dx, y0 + t1 * dy];
+  }
+
+  // One line from (x0, y0) to (x1, y1), device pixels, clipped to the buffer.
+  function rasterLine(buf, W, H, x0, y0, x1, y1, c, thick) {
+    const W1 = W - 1, H1 = H - 1;
+    if (!isFinite(x0 + y0 + x1 + y1)) return; // beyond float32 at this zoom
+    if ((x0 < 0 && x1 < 0) || (y0 < 0 && y1 < 0) || (x0 > W1 && x1 > W1) || (y0 > H1 && y1 > H1)) return;
+    if (x0 < 0 || y0 < 0 || x1 < 0 || y1 < 0 || x0 > W1 || y0 > H1 || x1 > W1 || y1 > H1) {
+      const q = clip(x0, y0, x1, y1, W, H);
+      if (!q) return;
+      [x0, y0, x1, y1] = q;
+    }
+    // Inside [0, W - 1] x [0, H - 1] now: every step lands in the buffer.
+    const n = Math.max(1, Math.ceil(Math.max(Math.abs(x1 - x0), Math.abs(y1 - y0))));
+    const sx = (x1 - x0) / n, sy = (y1 - y0) / n;
+    let x = x0 + 0.5, y = y0 + 0.5;
+    if (!thick) {
+      for (let i = 0; i <= n; i++, x += sx, y += sy) buf[(y | 0) * W + (x | 0)] = c;
+      return;
+    }
+    for (let i = 0; i <= n; i++, x += sx, y += sy) {
+      const xi = Math.min(x | 0, W1), yi = Math.min(y | 0, H1);
+      const at = yi * W + xi;
+      buf[at] = c;
+      if (xi + 1 < W) buf[at + 1] = c;
+      if (yi + 1 < H) { buf[at + W] = c; if (xi + 1 < W) buf[at + W + 1] = c; }
+    }
+  }
+
+  function rasterEdges(buf, W, H, X, Y, E, color, thick) {
+    const c = rgba(color);
+    for (let k = 0; k + 1 < E.length; k += 2) rasterLine(buf, W, H, X[E[k]], Y[E[k]], X[E[k + 1]], Y[E[k + 1]], c, thick);
+  }
+
+  // Voronoi rays (vertex, dx, dy in world units; y up), to beyond the buffer.
+  function rasterRays(buf, W, H, VX, VY, R, color) {
+    const c = rgba(color);
+    for (let k = 0; k + 2 < R.length; k += 3) {
+      const a = R[k], dx = R[k + 1], dy = -R[k + 2];
+      const x0 = VX[a], y0 = VY[a];
+      const t = (Math.hypot(x0 - W / 2, y0 - H / 2) + 2 * (W + H)) / (Math.hypot(dx, dy) || 1);
+      rasterLine(buf, W, H, x0, y0, x0 + t * dx, y0 + t * dy, c, false);
+    }
+  }
+
+  function rasterPoints(buf, W, H, X, Y, color) {
+    const c = rgba(color);
+    for (let i = 0; i < X.length; i++) {
+      const xi = Math.round(X[i]) - 1, yi = Math.round(Y[i]) - 1;
+      if (xi < 0 || yi < 0 || xi + 1 >= W || yi + 1 >= H) continue;
+      const at = yi * W + xi;
+      buf[at] = buf[at + 1] = buf[at + W] = buf[at + W + 1] = c;
+    }
+  }
+
+  // Device-pixel coordinates of flat points under the current view.
+  function screenOf(P, panel) {
+    const dpr = window.devicePixelRatio || 1;
+    const s = view.scale, ox = panel.w / 2 - view.cx * s, oy = panel.h / 2 + view.cy * s;
+    const n = P.length / 2, X = new Float32Array(n), Y = new Float32Array(n);
+    for (let i = 0; i < n; i++) { X[i] = (P[2 * i] * s + ox) * dpr; Y[i] = (oy - P[2 * i + 1] * s) * dpr; }
+    return [X, Y];
+  }
+
+  function drawLarge(ctx, panel, canvas, P, layers, keys) {
+    const W = canvas.width, H = canvas.height;
+    const t0 = performance.now();
+    const img = ctx.createImageData(W, H);
+    const buf = new Uint32Array(img.data.buffer);
+    const [X, Y] = screenOf(P, panel);
+    const drawn = {};
+    for (const l of LAYERS) {
+      if (!keys.includes(l.key) || l.key === "crwn") continue;
+      const out = layers && layers[responseKey(l.key)];
+      if (!out) continue;
+      if (l.key === "voronoi") {
+        const [VX, VY] = screenOf(out.vertices, panel);
+        rasterEdges(buf, W, H, VX, VY, out.edges, l.color, false);
+        rasterRays(buf, W, H, VX, VY, out.rays, l.color);
+        rasterPoints(buf, W, H, VX, VY, l.color);
+      } else {
+        rasterEdges(buf, W, H, X, Y, out.edges, l.color, l.width >= 2);
+      }
+      drawn[l.key] = out.edges;
+    }
+    rasterPoints(buf, W, H, X, Y, "#222222");
+    const t1 = performance.now();
+    ctx.putImageData(img, 0, 0);
+    const t2 = performance.now();
+    if (layers && keys.includes("voronoi") && layers.voronoi && (layers.voronoi.lines || []).length) {
+      // Whole bisector lines (collinear input only; edges and rays are in the pixels).
+      drawVoronoi(ctx, panel, Object.assign({}, layers.voronoi, { edges: new Uint32Array(0), rays: new Float64Array(0) }), true);
+    }
+    if (layers && keys.includes("cr") && layers.cr) drawn["cr-deleted"] = drawDeleted(ctx, panel, P, layers.cr);
+    // Where a large frame's time goes (the browser test logs it).
+    state.largeSplit = { pixels_ms: t1 - t0, put_ms: t2 - t1, strokes_ms: performance.now() - t2 };
+    return drawn;
+  }
+
   // The main panel's content, drawn into `base` at the current view.
   function drawBase() {
     const keys = [...state.on];
@@ -518,6 +665,13 @@
     const res = state.result;
     const P = flatPoints();
     state.drawn = {};
+    if (P.length / 2 > LARGE) {
+      state.drawn = drawLarge(ctx, main, base.canvas, P, ok ? res.layers : null, keys);
+      if (ok && state.mode !== "crwn" && state.on.has("crwn") && res.layers.crwn) {
+        drawCrwn(ctx, main, state.points, res.layers.crwn, state.drawn);
+      }
+      return;
+    }
     if (ok) state.drawn = drawLayers(ctx, main, P, res.layers, keys);
     if (ok && state.mode !== "crwn" && state.on.has("crwn") && res.layers.crwn) {
       drawCrwn(ctx, main, state.points, res.layers.crwn, state.drawn);

@@ -1181,3 +1181,38 @@ fn base64_answers_carry_the_same_numbers_as_json() {
     );
     assert_eq!(r.status, 400);
 }
+
+#[test]
+fn a_points_ref_names_a_kept_point_set() {
+    let s = Running::start();
+    let pts = grid_points(11, 200);
+    let first = post(
+        s.addr,
+        "/api/compute",
+        &serde_json::json!({"points": pts, "layers": ["rng"]}).to_string(),
+    )
+    .json();
+    let id = first["points_id"].as_str().expect("points_id").to_string();
+    let again = post(
+        s.addr,
+        "/api/compute",
+        &serde_json::json!({"points_ref": id, "layers": ["rng", "delaunay"]}).to_string(),
+    );
+    assert_eq!(again.status, 200, "{}", again.error());
+    let again = again.json();
+    assert_eq!(again["layers"]["rng"], first["layers"]["rng"]);
+    assert_eq!(again["n"], pts.len());
+    assert_eq!(again["triangulation_cached"], true);
+    let want = compute(s.addr, &pts, &["delaunay"]);
+    assert_eq!(again["layers"]["delaunay"], want["layers"]["delaunay"]);
+    let gone = post(s.addr, "/api/compute", r#"{"points_ref": "p999999999"}"#);
+    assert_eq!(gone.status, 409);
+    assert!(gone.error().contains("send \"points\""), "{}", gone.error());
+    for bad in [
+        r#"{"points": [], "points_ref": "p1"}"#,
+        r#"{"points_ref": 3}"#,
+        r#"{"points_ref": "p1", "noise": {"eps": 0.1}}"#,
+    ] {
+        assert_eq!(post(s.addr, "/api/compute", bad).status, 400, "{bad}");
+    }
+}

@@ -101,6 +101,9 @@ pub fn parse_layer(name: &str) -> Result<Layer, ApiError> {
 pub struct ComputeRequest {
     /// The points, in the page's order (their indices name them in edges).
     pub points: Vec<[f64; 2]>,
+    /// Instead of `points`: the `points_id` of an earlier answer, naming the
+    /// point set the server still holds (409 when it does not any more).
+    pub points_ref: Option<String>,
     /// The layers, each with the name the page asked for (the response's key).
     pub layers: Vec<(String, Layer)>,
     /// Hull-cell policy for `cr` and `crwn`.
@@ -374,7 +377,7 @@ impl ComputeRequest {
     pub fn from_json(body: &[u8]) -> Result<ComputeRequest, ApiError> {
         // Fast path: the points straight into a vector; anything it refuses
         // goes the slow way, which names the fault.
-        let (points, map) = match serde_json::from_slice::<FastBody>(body) {
+        let (points, map, has_points) = match serde_json::from_slice::<FastBody>(body) {
             Ok(FastBody {
                 points: Some(points),
                 rest,
@@ -382,11 +385,15 @@ impl ComputeRequest {
                 if points.len() > MAX_POINTS {
                     return Err(too_many_points(points.len()));
                 }
-                (points, rest)
+                (points, rest, true)
             }
             _ => {
                 let map = parse_object(body)?;
-                (parse_points(map.get("points"))?, map)
+                if map.contains_key("points_ref") && !map.contains_key("points") {
+                    (Vec::new(), map, false)
+                } else {
+                    (parse_points(map.get("points"))?, map, true)
+                }
             }
         };
         debug_assert!(
@@ -404,8 +411,22 @@ impl ComputeRequest {
                 "noisy_layers",
                 "hierarchy",
                 "encoding",
+                "points_ref",
             ],
         )?;
+        let points_ref = match map.get("points_ref") {
+            None | Some(Value::Null) => None,
+            Some(Value::String(id)) if !has_points => Some(id.clone()),
+            Some(Value::String(_)) => {
+                return Err(ApiError::bad("send \"points\" or \"points_ref\", not both"))
+            }
+            Some(_) => return Err(ApiError::bad("\"points_ref\" must be a string")),
+        };
+        if points_ref.is_some() && map.get("noise").is_some_and(|v| !v.is_null()) {
+            return Err(ApiError::bad(
+                "\"noise\" needs the points themselves, not \"points_ref\"",
+            ));
+        }
         let layers = parse_layers(map.get("layers"), "layers")?;
         let noisy_layers = parse_layers(map.get("noisy_layers"), "noisy_layers")?;
         let noise = match map.get("noise") {
@@ -441,6 +462,7 @@ impl ComputeRequest {
             }
         };
         Ok(ComputeRequest {
+            points_ref,
             encoding,
             hierarchy,
             points,

@@ -580,8 +580,11 @@ struct Response {
     distinct: usize,
     duplicates: usize,
     triangulate_s: f64,
-    /// The triangulation was the previous request's (same points).
+    /// The triangulation was kept from an earlier request (same points).
     triangulation_cached: bool,
+    /// The name of this point set while the server keeps it (`points_ref`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    points_id: Option<String>,
     layers: LayerMap,
     table: Vec<Value>,
     errors: Map<String, Value>,
@@ -599,6 +602,7 @@ fn response(points: &[Point], tri: &Triangulation, triangulate_s: f64, answer: A
         duplicates: tri.duplicate_count(),
         triangulate_s,
         triangulation_cached: false,
+        points_id: None,
         layers: answer.layers,
         table: answer.table,
         errors: answer.errors,
@@ -607,42 +611,89 @@ fn response(points: &[Point], tri: &Triangulation, triangulate_s: f64, answer: A
     }
 }
 
-/// The last point set triangulated, and its triangulation: the page asks
-/// again for the same points whenever a layer is switched on, and at 10^5
-/// points the triangulation is most of a request's time. Points compare by
-/// their bits (so `-0` and `0` differ, as the echoed points do).
-fn triangulation_of(points: &[Point]) -> Result<(Arc<Triangulation>, f64, bool), ApiError> {
-    type Last = Option<(Vec<[u64; 2]>, Arc<Triangulation>, f64)>;
-    static LAST: OnceLock<Mutex<Last>> = OnceLock::new();
-    let last = LAST.get_or_init(|| Mutex::new(None));
-    let key: Vec<[u64; 2]> = points
-        .iter()
-        .map(|p| [p.x.to_bits(), p.y.to_bits()])
-        .collect();
-    if let Ok(guard) = last.lock() {
-        if let Some((k, tri, secs)) = guard.as_ref() {
-            if *k == key {
-                return Ok((Arc::clone(tri), *secs, true));
-            }
+/// A triangulated point set the server keeps: its id (`points_id` in the
+/// answer), its points, their bits, the triangulation and its time.
+struct Kept {
+    id: String,
+    points: Arc<Vec<Point>>,
+    key: Vec<[u64; 2]>,
+    tri: Arc<Triangulation>,
+    secs: f64,
+}
+
+/// How many point sets the server keeps (one per client working at once,
+/// roughly; the oldest goes first).
+const KEPT: usize = 2;
+
+fn kept() -> &'static Mutex<Vec<Kept>> {
+    static KEPT_SETS: OnceLock<Mutex<Vec<Kept>>> = OnceLock::new();
+    KEPT_SETS.get_or_init(|| Mutex::new(Vec::new()))
+}
+
+/// The triangulation of `points`, reused when the server still keeps this
+/// point set: the page asks again for the same points whenever a layer is
+/// switched on, and at 10^5 points the triangulation is most of a request's
+/// time. Points compare by their bits (so `-0` and `0` differ, as the
+/// echoed points do). Returns the kept set and whether it was reused.
+fn triangulation_of(points: Vec<Point>) -> Result<(Arc<Vec<Point>>, Arc<Triangulation>, f64, String, bool), ApiError> {
+    static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+    let key: Vec<[u64; 2]> = points.iter().map(|p| [p.x.to_bits(), p.y.to_bits()]).collect();
+    if let Ok(list) = kept().lock() {
+        if let Some(k) = list.iter().find(|k| k.key == key) {
+            return Ok((Arc::clone(&k.points), Arc::clone(&k.tri), k.secs, k.id.clone(), true));
         }
     }
     let started = Instant::now();
-    let tri =
-        Arc::new(triangulate(points, Algorithm::DivideAndConquer).map_err(triangulation_error)?);
+    let tri = Arc::new(
+        triangulate(&points, Algorithm::DivideAndConquer).map_err(triangulation_error)?,
+    );
     let secs = started.elapsed().as_secs_f64();
-    if let Ok(mut guard) = last.lock() {
-        *guard = Some((key, Arc::clone(&tri), secs));
+    let id = format!("p{}", NEXT.fetch_add(1, std::sync::atomic::Ordering::SeqCst));
+    let points = Arc::new(points);
+    if let Ok(mut list) = kept().lock() {
+        if list.len() == KEPT {
+            list.remove(0);
+        }
+        list.push(Kept {
+            id: id.clone(),
+            points: Arc::clone(&points),
+            key,
+            tri: Arc::clone(&tri),
+            secs,
+        });
     }
-    Ok((tri, secs, false))
+    Ok((points, tri, secs, id, false))
+}
+
+/// The kept point set named `id` (a `points_ref`), or 409.
+fn kept_set(id: &str) -> Result<(Arc<Vec<Point>>, Arc<Triangulation>, f64, String), ApiError> {
+    let list = kept()
+        .lock()
+        .map_err(|_| ApiError::new(500, "the kept point sets are poisoned".to_string()))?;
+    list.iter()
+        .find(|k| k.id == id)
+        .map(|k| (Arc::clone(&k.points), Arc::clone(&k.tri), k.secs, k.id.clone()))
+        .ok_or_else(|| {
+            ApiError::new(
+                409,
+                format!("points_ref {id:?} names no point set the server keeps; send \"points\""),
+            )
+        })
 }
 
 /// `POST /api/compute`.
 pub(crate) fn compute(req: &ComputeRequest) -> Result<String, ApiError> {
-    let points = to_points(&req.points);
-    let (tri, triangulate_s, cached) = triangulation_of(&points)?;
+    let (points, tri, triangulate_s, id, cached) = match &req.points_ref {
+        Some(id) => {
+            let (p, t, secs, id) = kept_set(id)?;
+            (p, t, secs, id, true)
+        }
+        None => triangulation_of(to_points(&req.points))?,
+    };
     let answer = compute_layers(&points, &tri, &req.layers, req);
     let mut out = response(&points, &tri, triangulate_s, answer);
     out.triangulation_cached = cached;
+    out.points_id = Some(id);
     if req.hierarchy {
         out.hierarchy = Some(hierarchy_json(&tri));
     }
