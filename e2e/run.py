@@ -574,13 +574,16 @@ def perf_100k(wd, args):
     keys = [l["key"] for l in wd.js("return window.lune.layers();") if l["key"] not in ("cr-deleted", "crwn")]
     times = {}
     for k in keys:
+        # From the toggle to the first time the page is idle (answered and
+        # drawn), polled every 50 ms: an upper bound.
         t0 = wd.js("const t = performance.now(); window.lune.toggle(arguments[0]); return t;", k)
-        wait_for(lambda: wd.js("return window.lune.idle();"), "layer " + k, timeout=120)
+        t1 = wait_for(lambda: wd.js("return window.lune.idle() ? performance.now() : null;"), "layer " + k,
+                      timeout=120, every=0.02)
         info = wd.js("const s = window.lune.state, m = s.timing || {};"
-                     "return [s.lastDrawAt - arguments[0], m.bytes_received || 0, Object.keys(s.result.errors || {}),"
+                     "return [arguments[2] - arguments[0], m.bytes_received || 0, Object.keys(s.result.errors || {}),"
                      "[m.started - arguments[0], m.encode_ms, m.server_ms, m.decode_ms, m.draw_ms].map(x => Math.round(x || 0)),"
                      "(s.result.table.find(r => r.layer.split('=')[0] === arguments[1]) || {}).time_s || 0,"
-                     "s.largeSplit || null];", t0, k)
+                     "s.largeSplit || null];", t0, k, t1)
         times[k] = info
         wd.js("window.lune.toggle(arguments[0]);", k)
         wait_idle(wd)
@@ -592,8 +595,8 @@ def perf_100k(wd, args):
     for k, why in SLOW_IN_THE_LIBRARY.items():
         if k in times:
             log("not bounded here: %s %.0f ms (%s)" % (k, times[k][0], why))
-    expect(not slow, "at 10^5 points every layer is answered and drawn in < 0.5 s (slow or failed: %s)" % slow)
-    # Panning with the heaviest layers on.
+    # Panning with the heaviest layers on (measured before the layer check
+    # fails, so both numbers are logged).
     wd.js("for (const k of ['delaunay', 'voronoi', 'rng']) window.lune.toggle(k);")
     wait_idle(wd)
     full = wd.js("const t = performance.now(); window.lune.state.version++; window.lune.drawNow();"
@@ -612,8 +615,9 @@ def perf_100k(wd, args):
     p90 = blits[int(0.9 * (len(blits) - 1))]
     log("10^5 points with Delaunay, Voronoi, RNG: full redraw %.0f ms; pan frames median %.1f ms, p90 %.1f ms, max %.1f ms" % (
         full, blits[len(blits) // 2], p90, blits[-1]))
-    expect(p90 <= 33, "panning at 10^5 points draws frames in <= 33 ms (p90 %.1f ms)" % p90)
     wd.screenshot(os.path.join(args.out, "100k.png"))
+    expect(p90 <= 33, "panning at 10^5 points draws frames in <= 33 ms (p90 %.1f ms)" % p90)
+    expect(not slow, "at 10^5 points every layer is answered and drawn in < 0.5 s (slow or failed: %s)" % slow)
 
 
 def diff(a, b):

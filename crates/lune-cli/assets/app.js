@@ -574,6 +574,7 @@
     const sx = (x1 - x0) / n, sy = (y1 - y0) / n;
     let x = x0 + 0.5, y = y0 + 0.5;
     if (!thick) {
+      // (A float walk: faster in V8 than integer Bresenham's branches.)
       for (let i = 0; i <= n; i++, x += sx, y += sy) buf[(y | 0) * W + (x | 0)] = c;
       return;
     }
@@ -583,6 +584,17 @@
       buf[at] = c;
       if (xi + 1 < W) buf[at + 1] = c;
       if (yi + 1 < H) { buf[at + W] = c; if (xi + 1 < W) buf[at + W + 1] = c; }
+    }
+  }
+
+  // The line walk runs hot at 10^5 points; a first call on a few thousand
+  // tiny lines when the page loads lets the engine compile it before the
+  // first large layer (which otherwise pays a few hundred ms once).
+  function warmRaster() {
+    const buf = new Uint32Array(64 * 64);
+    for (let k = 0; k < 20000; k++) {
+      const a = (k * 7919) % 97, b = (k * 104729) % 89;
+      rasterLine(buf, 64, 64, a - 16, b - 12, 80 - b, 70 - a, 0xff000000, k % 3 === 0);
     }
   }
 
@@ -1201,6 +1213,7 @@
     resize();
     syncControls();
     loadInfo();
+    setTimeout(warmRaster, 0);
   }
 
   // What the page exposes (the browser test reads it; a researcher may script it).

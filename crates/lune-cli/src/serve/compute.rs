@@ -635,20 +635,33 @@ fn kept() -> &'static Mutex<Vec<Kept>> {
 /// switched on, and at 10^5 points the triangulation is most of a request's
 /// time. Points compare by their bits (so `-0` and `0` differ, as the
 /// echoed points do). Returns the kept set and whether it was reused.
-fn triangulation_of(points: Vec<Point>) -> Result<(Arc<Vec<Point>>, Arc<Triangulation>, f64, String, bool), ApiError> {
+fn triangulation_of(
+    points: Vec<Point>,
+) -> Result<(Arc<Vec<Point>>, Arc<Triangulation>, f64, String, bool), ApiError> {
     static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
-    let key: Vec<[u64; 2]> = points.iter().map(|p| [p.x.to_bits(), p.y.to_bits()]).collect();
+    let key: Vec<[u64; 2]> = points
+        .iter()
+        .map(|p| [p.x.to_bits(), p.y.to_bits()])
+        .collect();
     if let Ok(list) = kept().lock() {
         if let Some(k) = list.iter().find(|k| k.key == key) {
-            return Ok((Arc::clone(&k.points), Arc::clone(&k.tri), k.secs, k.id.clone(), true));
+            return Ok((
+                Arc::clone(&k.points),
+                Arc::clone(&k.tri),
+                k.secs,
+                k.id.clone(),
+                true,
+            ));
         }
     }
     let started = Instant::now();
-    let tri = Arc::new(
-        triangulate(&points, Algorithm::DivideAndConquer).map_err(triangulation_error)?,
-    );
+    let tri =
+        Arc::new(triangulate(&points, Algorithm::DivideAndConquer).map_err(triangulation_error)?);
     let secs = started.elapsed().as_secs_f64();
-    let id = format!("p{}", NEXT.fetch_add(1, std::sync::atomic::Ordering::SeqCst));
+    let id = format!(
+        "p{}",
+        NEXT.fetch_add(1, std::sync::atomic::Ordering::SeqCst)
+    );
     let points = Arc::new(points);
     if let Ok(mut list) = kept().lock() {
         if list.len() == KEPT {
@@ -672,7 +685,14 @@ fn kept_set(id: &str) -> Result<(Arc<Vec<Point>>, Arc<Triangulation>, f64, Strin
         .map_err(|_| ApiError::new(500, "the kept point sets are poisoned".to_string()))?;
     list.iter()
         .find(|k| k.id == id)
-        .map(|k| (Arc::clone(&k.points), Arc::clone(&k.tri), k.secs, k.id.clone()))
+        .map(|k| {
+            (
+                Arc::clone(&k.points),
+                Arc::clone(&k.tri),
+                k.secs,
+                k.id.clone(),
+            )
+        })
         .ok_or_else(|| {
             ApiError::new(
                 409,
