@@ -612,11 +612,11 @@ fn response(points: &[Point], tri: &Triangulation, triangulate_s: f64, answer: A
 }
 
 /// A triangulated point set the server keeps: its id (`points_id` in the
-/// answer), its points, their bits, the triangulation and its time.
-struct Kept {
+/// answer), its points, the triangulation and the time it took.
+#[derive(Clone)]
+struct Held {
     id: String,
     points: Arc<Vec<Point>>,
-    key: Vec<[u64; 2]>,
     tri: Arc<Triangulation>,
     secs: f64,
 }
@@ -625,8 +625,12 @@ struct Kept {
 /// roughly; the oldest goes first).
 const KEPT: usize = 2;
 
-fn kept() -> &'static Mutex<Vec<Kept>> {
-    static KEPT_SETS: OnceLock<Mutex<Vec<Kept>>> = OnceLock::new();
+/// A kept point set with its points' bits (the key it is found by).
+type Keyed = (Vec<[u64; 2]>, Held);
+
+/// The kept point sets.
+fn kept() -> &'static Mutex<Vec<Keyed>> {
+    static KEPT_SETS: OnceLock<Mutex<Vec<Keyed>>> = OnceLock::new();
     KEPT_SETS.get_or_init(|| Mutex::new(Vec::new()))
 }
 
@@ -634,65 +638,46 @@ fn kept() -> &'static Mutex<Vec<Kept>> {
 /// point set: the page asks again for the same points whenever a layer is
 /// switched on, and at 10^5 points the triangulation is most of a request's
 /// time. Points compare by their bits (so `-0` and `0` differ, as the
-/// echoed points do). Returns the kept set and whether it was reused.
-fn triangulation_of(
-    points: Vec<Point>,
-) -> Result<(Arc<Vec<Point>>, Arc<Triangulation>, f64, String, bool), ApiError> {
+/// echoed points do). Also says whether it was reused.
+fn triangulation_of(points: Vec<Point>) -> Result<(Held, bool), ApiError> {
     static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
     let key: Vec<[u64; 2]> = points
         .iter()
         .map(|p| [p.x.to_bits(), p.y.to_bits()])
         .collect();
     if let Ok(list) = kept().lock() {
-        if let Some(k) = list.iter().find(|k| k.key == key) {
-            return Ok((
-                Arc::clone(&k.points),
-                Arc::clone(&k.tri),
-                k.secs,
-                k.id.clone(),
-                true,
-            ));
+        if let Some((_, held)) = list.iter().find(|(k, _)| *k == key) {
+            return Ok((held.clone(), true));
         }
     }
     let started = Instant::now();
-    let tri =
-        Arc::new(triangulate(&points, Algorithm::DivideAndConquer).map_err(triangulation_error)?);
-    let secs = started.elapsed().as_secs_f64();
-    let id = format!(
-        "p{}",
-        NEXT.fetch_add(1, std::sync::atomic::Ordering::SeqCst)
-    );
-    let points = Arc::new(points);
+    let tri = triangulate(&points, Algorithm::DivideAndConquer).map_err(triangulation_error)?;
+    let held = Held {
+        id: format!(
+            "p{}",
+            NEXT.fetch_add(1, std::sync::atomic::Ordering::SeqCst)
+        ),
+        points: Arc::new(points),
+        tri: Arc::new(tri),
+        secs: started.elapsed().as_secs_f64(),
+    };
     if let Ok(mut list) = kept().lock() {
         if list.len() == KEPT {
             list.remove(0);
         }
-        list.push(Kept {
-            id: id.clone(),
-            points: Arc::clone(&points),
-            key,
-            tri: Arc::clone(&tri),
-            secs,
-        });
+        list.push((key, held.clone()));
     }
-    Ok((points, tri, secs, id, false))
+    Ok((held, false))
 }
 
 /// The kept point set named `id` (a `points_ref`), or 409.
-fn kept_set(id: &str) -> Result<(Arc<Vec<Point>>, Arc<Triangulation>, f64, String), ApiError> {
+fn kept_set(id: &str) -> Result<Held, ApiError> {
     let list = kept()
         .lock()
         .map_err(|_| ApiError::new(500, "the kept point sets are poisoned".to_string()))?;
     list.iter()
-        .find(|k| k.id == id)
-        .map(|k| {
-            (
-                Arc::clone(&k.points),
-                Arc::clone(&k.tri),
-                k.secs,
-                k.id.clone(),
-            )
-        })
+        .find(|(_, h)| h.id == id)
+        .map(|(_, h)| h.clone())
         .ok_or_else(|| {
             ApiError::new(
                 409,
@@ -703,13 +688,11 @@ fn kept_set(id: &str) -> Result<(Arc<Vec<Point>>, Arc<Triangulation>, f64, Strin
 
 /// `POST /api/compute`.
 pub(crate) fn compute(req: &ComputeRequest) -> Result<String, ApiError> {
-    let (points, tri, triangulate_s, id, cached) = match &req.points_ref {
-        Some(id) => {
-            let (p, t, secs, id) = kept_set(id)?;
-            (p, t, secs, id, true)
-        }
+    let (held, cached) = match &req.points_ref {
+        Some(id) => (kept_set(id)?, true),
         None => triangulation_of(to_points(&req.points))?,
     };
+    let (points, tri, triangulate_s, id) = (held.points, held.tri, held.secs, held.id);
     let answer = compute_layers(&points, &tri, &req.layers, req);
     let mut out = response(&points, &tri, triangulate_s, answer);
     out.triangulation_cached = cached;

@@ -7,7 +7,7 @@
 //! a `Content-Length` and then stall held both workers for ever, and four
 //! unfinished 64 MiB header lines took hundreds of megabytes. The server
 //! needs very little of HTTP (one request per connection, bodies of at most
-//! [`MAX_BODY_BYTES`](super::MAX_BODY_BYTES), loopback only), so this module
+//! [`MAX_BODY_BYTES`], loopback only), so this module
 //! reads the request itself, with every limit checked **before** any work:
 //!
 //! | what | limit | answer |
