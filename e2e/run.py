@@ -617,7 +617,13 @@ def perf_100k(wd, args):
         full, blits[len(blits) // 2], p90, blits[-1]))
     wd.screenshot(os.path.join(args.out, "100k.png"))
     expect(p90 <= 33, "panning at 10^5 points draws frames in <= 33 ms (p90 %.1f ms)" % p90)
-    expect(not slow, "at 10^5 points every layer is answered and drawn in < 0.5 s (slow or failed: %s)" % slow)
+    failed = {k: v[2] for k, v in times.items() if v[2]}
+    expect(not failed, "at 10^5 points every layer is computed (errors: %s)" % failed)
+    budget = "at 10^5 points every layer is answered and drawn in < 0.5 s (slow: %s)" % slow
+    if slow and args.perf == "report":
+        log("REPORTED, NOT CHECKED (E2E_PERF=report): " + budget)
+    else:
+        expect(not slow, budget)
 
 
 def diff(a, b):
@@ -641,6 +647,9 @@ def main():
     ap.add_argument("--chromedriver", default=shutil.which("chromedriver") or "/usr/bin/chromedriver")
     ap.add_argument("--out", default="target/e2e", help="where screenshots and points go")
     ap.add_argument("--timeout", type=int, default=300, help="bound on the whole run, seconds")
+    ap.add_argument("--perf", choices=["strict", "report"], default=os.environ.get("E2E_PERF", "strict"),
+                    help="strict: the 10^5-point layer budget (0.5 s) fails the test; report: it is logged "
+                         "(a loaded machine; default from E2E_PERF)")
     args = ap.parse_args()
 
     def on_alarm(*_):
