@@ -108,7 +108,8 @@ pub struct ComputeRequest {
     pub layers: Vec<(String, Layer)>,
     /// Hull-cell policy for `cr` and `crwn`.
     pub hull: HullPolicy,
-    /// CRWN's prune-circle radius; `None` is the thesis's rho/2.
+    /// CRWN's prune-circle radius; `None` is the library's default (the `crwn`
+    /// layer answers the radius it used).
     pub radius: Option<f64>,
     /// Make a noisy copy of the points (the CRWN panel) and compute
     /// `noisy_layers` on it.
