@@ -14,6 +14,7 @@
 //! | `triangulate` | [`triangulate`] | `check()`, empty circles, hull, perturbed brute force, D&C = Bowyer–Watson |
 //! | `graphs` | [`graphs`] | every graph vs its brute-force definition |
 //! | `parse` | [`parse`] | the CLI point parser: value or clean error; round trip |
+//! | `reconstruct` | [`reconstruct`] | CR, CRWN, `curve`, `curve-noisy`: no refusal of valid input, CR = its definition, output invariants |
 //!
 //! The library builds on stable: `cargo test` in `fuzz/` replays the
 //! committed corpora through the same properties (`tests/corpus.rs`).
@@ -25,10 +26,11 @@ pub mod graphs;
 pub mod parse;
 pub mod predicates;
 pub mod print;
+pub mod reconstruct;
 pub mod triangulate;
 
 /// Run a target's property on raw bytes by name (`predicates`,
-/// `triangulate`, `graphs`, `parse`); `None` for an unknown name.
+/// `triangulate`, `graphs`, `parse`, `reconstruct`); `None` for an unknown name.
 pub fn check_bytes(target: &str, data: &[u8]) -> Option<Result<(), String>> {
     Some(match target {
         "predicates" => predicates::check(&predicates::PredicateCase::decode(data)),
@@ -37,9 +39,16 @@ pub fn check_bytes(target: &str, data: &[u8]) -> Option<Result<(), String>> {
         "parse" => parse::check(&parse::ParseCase {
             bytes: data.to_vec(),
         }),
+        "reconstruct" => reconstruct::check(&reconstruct::ReconstructCase::decode(data)),
         _ => return None,
     })
 }
 
 /// The names of the targets.
-pub const TARGETS: [&str; 4] = ["predicates", "triangulate", "graphs", "parse"];
+pub const TARGETS: [&str; 5] = [
+    "predicates",
+    "triangulate",
+    "graphs",
+    "parse",
+    "reconstruct",
+];
