@@ -21,7 +21,10 @@ use serde_json::json;
 
 use crate::error::CliError;
 use crate::graph::{compute, parse_spec, Hull};
-use crate::pipeline::{load, report_duplicates, triangulate_loaded, with_stdout, Triangulated};
+use crate::pipeline::{
+    load, report_duplicates, triangulate_loaded, with_stdout, InputArgs, InputFormat, Triangulated,
+};
+use lune_io::formats::Columns;
 use lune_io::points::Source;
 use lune_io::svg::{Figure, Style};
 use lune_methods::{Param, Spec};
@@ -75,9 +78,20 @@ pub struct CompareArgs {
     /// A title for the picture (default: the file name).
     #[arg(long)]
     pub title: Option<String>,
-    /// Point file (`x y` per line), or `-` for standard input.
+    /// How to read FILE: auto (by content), text (x y, CSV, TSV), ply, node, geojson.
+    #[arg(long, value_enum, value_name = "FORMAT", default_value_t = InputFormat::Auto)]
+    pub input_format: InputFormat,
+    /// The columns of x and y in a text table of more than two: 1-based numbers (1,2) or
+    /// header names (x,y). (`--columns` is the panels per row here.)
+    #[arg(long, value_name = "X,Y", value_parser = parse_columns)]
+    pub input_columns: Option<Columns>,
+    /// Point file (any input format, see below), or `-` for standard input.
     #[arg(value_name = "FILE")]
     pub file: String,
+}
+
+fn parse_columns(s: &str) -> Result<Columns, String> {
+    s.parse()
 }
 
 /// One graph of a comparison.
@@ -452,7 +466,18 @@ pub fn run(args: &CompareArgs) -> Result<(), CliError> {
             )));
         }
     }
-    let loaded = load(&Source::from_arg(&args.file))?;
+    let input = InputArgs {
+        input_format: args.input_format,
+        columns: args.input_columns.clone(),
+    };
+    let loaded = load(&Source::from_arg(&args.file), &input).map_err(|e| match e {
+        // Here the option is --input-columns (--columns lays out the panels).
+        CliError::Format(e) if e.to_string().contains("--columns") => CliError::Usage(format!(
+            "bad input: {}",
+            e.to_string().replace("--columns", "--input-columns")
+        )),
+        e => e,
+    })?;
     let tri = triangulate_loaded(&loaded, Algorithm::DivideAndConquer)?;
     report_duplicates(&tri.triangulation);
     let c = compare(&loaded.points, &tri, &args.graphs, args.hull, args.radius)?;
@@ -489,6 +514,8 @@ mod tests {
             points,
             bytes: Vec::new(),
             parse_time: Duration::ZERO,
+            format: None,
+            truth_edges: None,
         }
     }
 

@@ -132,6 +132,8 @@ fn comparison_of(points: &[Point], graphs: &str) -> Result<Comparison, CliError>
         points: points.to_vec(),
         bytes: Vec::new(),
         parse_time: Default::default(),
+        format: None,
+        truth_edges: None,
     };
     let tri = triangulate_loaded(&loaded, Algorithm::DivideAndConquer)?;
     compare(points, &tri, &kinds(graphs), Hull::Finite, None)

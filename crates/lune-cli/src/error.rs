@@ -9,6 +9,7 @@
 use std::fmt;
 use std::io;
 
+use lune_io::formats::FormatError;
 use lune_io::points::{InputError, ReadError};
 
 /// Exit status of a usage error or bad input.
@@ -25,6 +26,8 @@ pub enum CliError {
     Read(ReadError),
     /// The input does not follow the format.
     Input(InputError),
+    /// The input does not follow its format (any of `lune_io::formats`).
+    Format(FormatError),
     /// The points parse but cannot be processed (out of the exact domain, too many, ...).
     /// `line` is the 1-based physical line of the point at fault, when one is.
     Points {
@@ -44,6 +47,7 @@ impl CliError {
             CliError::Usage(_)
             | CliError::Read(_)
             | CliError::Input(_)
+            | CliError::Format(_)
             | CliError::Points { .. } => EXIT_BAD_INPUT,
             CliError::Output(e) if e.kind() == io::ErrorKind::BrokenPipe => 0,
             CliError::Output(_) => EXIT_OUTPUT,
@@ -62,6 +66,7 @@ impl fmt::Display for CliError {
             CliError::Usage(m) => write!(f, "{m}"),
             CliError::Read(e) => write!(f, "{e}"),
             CliError::Input(e) => write!(f, "bad input: {e}"),
+            CliError::Format(e) => write!(f, "bad input: {e}"),
             CliError::Points {
                 message,
                 line: Some(l),
@@ -80,6 +85,12 @@ impl std::error::Error for CliError {}
 impl From<InputError> for CliError {
     fn from(e: InputError) -> Self {
         CliError::Input(e)
+    }
+}
+
+impl From<FormatError> for CliError {
+    fn from(e: FormatError) -> Self {
+        CliError::Format(e)
     }
 }
 

@@ -1,8 +1,9 @@
 //! `lune eval`: scores a reconstruction against a ground truth (`lune_workbench::metrics`).
 //!
-//! - TRUTH: an ASCII PLY with points and edges (as `lune sample --format ply` and
-//!   `shared/curve-data/with-truth` write them), or an `i j` edge file over the points of
-//!   `--points FILE` (lune's `x y` format).
+//! - TRUTH: a PLY (ASCII or binary little-endian) with points and edges (as `lune sample
+//!   --format ply` and `shared/curve-data/with-truth` write them), or an `i j` edge file over
+//!   the points of `--points FILE` (any input format of `lune_io::formats`, with
+//!   `--input-format` and `--columns`).
 //! - OUTPUT (a file or `-`): the JSON `lune graph KIND --format json` writes (`points` and
 //!   `edges`; for crwn and curve-noisy the points are new), a PLY, or an `i j` edge file over the
 //!   truth's points.
@@ -30,13 +31,15 @@ use lune_workbench::metrics::{evaluate, normalize, Evaluation, GraphShape};
 use lune_workbench::Edge;
 
 use crate::error::CliError;
-use crate::pipeline::with_stdout;
-use lune_io::points::{parse_points, Source};
+use crate::pipeline::{with_stdout, InputArgs};
+use lune_io::formats::{self, Format};
+use lune_io::points::Source;
 
 /// Extra help for `lune eval --help`.
 pub const AFTER_HELP: &str = "\
 INPUTS
-  TRUTH   a PLY with points and edges, or an `i j` edge file (then --points gives the points)
+  TRUTH   a PLY (ASCII or binary little-endian) with points and edges, or an `i j` edge
+          file (then --points gives the points, in any input format below)
   OUTPUT  `lune graph KIND --format json` output, a PLY, or an `i j` edge file over the
           truth's points; - for standard input
 
@@ -61,9 +64,12 @@ pub struct EvalArgs {
     /// The ground truth: a PLY (points and edges) or an `i j` edge file.
     #[arg(long)]
     pub truth: PathBuf,
-    /// The truth's points (`x y` lines), when TRUTH is an edge file.
+    /// The truth's points (any input format), when TRUTH is an edge file.
     #[arg(long)]
     pub points: Option<PathBuf>,
+    /// How to read --points (formats, columns).
+    #[command(flatten)]
+    pub input: InputArgs,
     /// Output format.
     #[arg(long, value_enum, default_value_t = EvalFormat::Text)]
     pub format: EvalFormat,
@@ -91,11 +97,8 @@ fn text_of(file: &str, bytes: Vec<u8>) -> Result<String, CliError> {
     })
 }
 
-fn is_ply(text: &str) -> bool {
-    text.trim_start_matches('\u{feff}')
-        .lines()
-        .next()
-        .is_some_and(|l| l.trim() == "ply")
+fn is_ply(bytes: &[u8]) -> bool {
+    formats::detect(bytes, None) == Format::Ply
 }
 
 /// Parses an `i j` edge file; every index must be below `n`.
@@ -175,27 +178,26 @@ pub fn parse_graph_json(file: &str, text: &str) -> Result<(Vec<Point>, Vec<Edge>
     Ok((points, normalize(&edges)))
 }
 
-fn read_ply(file: &str, text: &str) -> Result<(Vec<Point>, Vec<Edge>), CliError> {
-    let c = lune_io::ply::read(text).map_err(|e| {
-        bad(
-            file,
-            (e.line > 0).then_some(e.line),
-            format!("PLY: {}", e.message),
-        )
+fn read_ply(file: &str, bytes: &[u8]) -> Result<(Vec<Point>, Vec<Edge>), CliError> {
+    let c = lune_io::ply::read_bytes(bytes).map_err(|e| {
+        let message = format!("PLY: {}", e.message);
+        match e.offset {
+            Some(b) => bad(file, None, format!("byte {b}: {message}")),
+            None => bad(file, (e.line > 0).then_some(e.line), message),
+        }
     })?;
     let edges = normalize(&c.edges);
     Ok((c.points, edges))
 }
 
-fn read_source(arg: &str) -> Result<(String, String), CliError> {
+fn read_source(arg: &str) -> Result<(String, Vec<u8>), CliError> {
     let source = Source::from_arg(arg);
     let name = if arg == "-" {
         "standard input".to_string()
     } else {
         arg.to_string()
     };
-    let text = text_of(&name, source.read()?)?;
-    Ok((name, text))
+    Ok((name, source.read()?))
 }
 
 /// Reads the truth (points and edges) of `args`.
@@ -203,23 +205,28 @@ fn read_source(arg: &str) -> Result<(String, String), CliError> {
 /// # Errors
 /// Unreadable or malformed files (with the line), an edge file without `--points`.
 pub fn read_truth(args: &EvalArgs) -> Result<(Vec<Point>, Vec<Edge>), CliError> {
-    let (name, text) = read_source(&args.truth.to_string_lossy())?;
-    if is_ply(&text) {
+    let (name, bytes) = read_source(&args.truth.to_string_lossy())?;
+    if is_ply(&bytes) {
         if args.points.is_some() {
             return Err(CliError::Usage(
                 "eval: --points is for an edge-file truth (the PLY holds its points)".into(),
             ));
         }
-        return read_ply(&name, &text);
+        return read_ply(&name, &bytes);
     }
+    let text = text_of(&name, bytes)?;
     let Some(points_path) = &args.points else {
         return Err(CliError::Usage(format!(
             "eval: {name} is an edge file: give its points with --points FILE"
         )));
     };
     let pname = points_path.to_string_lossy().to_string();
-    let bytes = Source::File(points_path.clone()).read()?;
-    let points = parse_points(&bytes).map_err(|e| bad(&pname, None, e.to_string()))?;
+    let source = Source::File(points_path.clone());
+    let bytes = source.read()?;
+    let points = formats::read(&bytes, &args.input.options(&source))
+        // The message names the line (or byte offset) itself.
+        .map_err(|e| bad(&pname, None, e.to_string()))?
+        .points;
     let edges = parse_edges(&name, &text, points.len())?;
     Ok((points, edges))
 }
@@ -229,12 +236,14 @@ pub fn read_truth(args: &EvalArgs) -> Result<(Vec<Point>, Vec<Edge>), CliError> 
 /// # Errors
 /// Unreadable or malformed input, with the line.
 pub fn read_output(arg: &str, truth_points: &[Point]) -> Result<(Vec<Point>, Vec<Edge>), CliError> {
-    let (name, text) = read_source(arg)?;
+    let (name, bytes) = read_source(arg)?;
+    if is_ply(&bytes) {
+        return read_ply(&name, &bytes);
+    }
+    let text = text_of(&name, bytes)?;
     let body = text.trim_start_matches('\u{feff}').trim_start();
     if body.starts_with('{') {
         parse_graph_json(&name, body)
-    } else if is_ply(&text) {
-        read_ply(&name, &text)
     } else {
         let edges = parse_edges(&name, &text, truth_points.len())?;
         Ok((truth_points.to_vec(), edges))

@@ -14,7 +14,8 @@ use lune_reconstruct::HullPolicy;
 
 use crate::error::CliError;
 use crate::pipeline::{
-    load, report_duplicates, stderr_line, triangulate_loaded, with_stdout, Triangulated,
+    load, report_duplicates, stderr_line, triangulate_loaded, with_stdout, InputArgs, Triangulated,
+    INPUT_HELP,
 };
 use lune_io::json::{write_edges, write_graph_json, Stats};
 use lune_io::points::Source;
@@ -41,8 +42,11 @@ pub fn after_help() -> String {
          lune graph gabriel points.txt\n  \
          lune graph beta=1.5 --format edges points.txt\n  \
          lune graph cr --hull clip --format svg sample.txt > cr.svg\n  \
-         lune graph rng --format none --stats big.txt",
+         lune graph rng --format none --stats big.txt\n  \
+         lune graph cr circle.ply                      # PLY as lune sample writes it\n  \
+         lune graph rng --columns 1,2 Fig1.txt         # three columns, bare \\r line ends\n\n",
     );
+    s.push_str(INPUT_HELP);
     s
 }
 
@@ -112,7 +116,10 @@ pub struct GraphArgs {
     /// For crwn: the prune-circle radius, overriding rho/2 (a positive number, input units).
     #[arg(long, value_name = "R", value_parser = parse_radius)]
     pub radius: Option<f64>,
-    /// Point file (`x y` per line), or `-` for standard input.
+    /// How to read FILE (formats, columns).
+    #[command(flatten)]
+    pub input: InputArgs,
+    /// Point file (any input format, see below), or `-` for standard input.
     #[arg(value_name = "FILE")]
     pub file: String,
 }
@@ -203,7 +210,7 @@ pub fn graph_svg(kind: &Spec, points: &[Point], edges: &[(u32, u32)]) -> String 
 /// # Errors
 /// Bad input or usage ([`CliError`], exit 2); a failed write (exit 1, or quiet on a closed pipe).
 pub fn run(args: &GraphArgs) -> Result<(), CliError> {
-    let loaded = load(&Source::from_arg(&args.file))?;
+    let loaded = load(&Source::from_arg(&args.file), &args.input)?;
     let tri = triangulate_loaded(&loaded, Algorithm::DivideAndConquer)?;
     report_duplicates(&tri.triangulation);
     let spec = with_options(args.kind, args.hull, args.radius, &tri)?;

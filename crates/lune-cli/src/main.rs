@@ -4,7 +4,7 @@
 use clap::{Parser, Subcommand};
 
 use lune_cli::error::CliError;
-use lune_cli::pipeline::warn;
+use lune_cli::pipeline::{warn, INPUT_HELP};
 use lune_cli::{graph, triangulate};
 
 const ABOUT: &str = "Exact Delaunay triangulations, neighbourhood graphs and curve reconstruction.";
@@ -18,6 +18,9 @@ cocircular points, grids) is normal input.";
 const AFTER_LONG_HELP: &str = "\
 INPUT FORMAT
   A file path, or - for standard input. UTF-8 text (a leading byte-order mark is skipped).
+  (Other formats, read by every command that reads points: PLY, CSV/TSV with a header row,
+  more columns with --columns, bare \\r line ends, Triangle's .node, GeoJSON; chosen by
+  content or --input-format. See `lune triangulate --help` and docs/cli.md.)
   One point per line: two finite decimal numbers `x y`, separated by whitespace and/or one
   comma (1 2 | 1,2 | 1, 2). Numbers: 1  -2.5  +1  .5  5.  1e-3  1E+300, rounded to the
   nearest f64. Line ends \\n or \\r\\n. Blank lines and lines starting with # are skipped;
@@ -62,13 +65,14 @@ struct Cli {
 #[derive(Debug, Subcommand)]
 enum Command {
     /// Delaunay triangulation of a point file, as JSON, SVG, or nothing (--stats timings).
-    #[command(after_long_help = triangulate::AFTER_HELP)]
+    #[command(after_long_help = format!("{}\n\n{}", triangulate::AFTER_HELP, INPUT_HELP))]
     Triangulate(triangulate::TriangulateArgs),
     /// A neighbourhood graph (delaunay, gabriel, rng, beta=B, nng, emst, crust, cr, ...) of a point file.
     #[command(after_long_help = graph::after_help())]
     Graph(graph::GraphArgs),
     /// Every graph of the same points side by side: one SVG or HTML page with a table (or JSON).
-    #[command(after_long_help = lune_cli::compare::AFTER_HELP)]
+    #[command(after_long_help = format!("{}\n\n{}", lune_cli::compare::AFTER_HELP,
+        INPUT_HELP.replace("--columns", "--input-columns")))]
     Compare(lune_cli::compare::CompareArgs),
     /// Start here: sample a curve (and a noisy copy), run every graph, CR and CRWN, write pages.
     #[command(after_long_help = lune_cli::demo::AFTER_HELP)]
@@ -80,7 +84,7 @@ enum Command {
     #[command(after_long_help = lune_cli::sample::AFTER_HELP)]
     Sample(lune_cli::sample::SampleArgs),
     /// Score a reconstruction (graph JSON or edges) against the truth: exact match, F1, distances.
-    #[command(after_long_help = lune_cli::eval::AFTER_HELP)]
+    #[command(after_long_help = format!("{}\n\n{}", lune_cli::eval::AFTER_HELP, INPUT_HELP))]
     Eval(lune_cli::eval::EvalArgs),
     /// The reconstruction experiment: every algorithm on synthetic sweeps and curve-data; CSV, tables, charts.
     #[command(after_long_help = lune_cli::experiment::AFTER_HELP)]

@@ -14,7 +14,87 @@ use std::time::{Duration, Instant};
 use lune_delaunay::{triangulate, Algorithm, Point, Triangulation, TriangulationError};
 
 use crate::error::CliError;
-use lune_io::points::{line_of_point, parse_points, Source};
+use clap::{Args, ValueEnum};
+use lune_io::formats::{self, Columns, Format};
+use lune_io::points::{line_of_point, Source};
+
+/// The text of `--help` on the input formats, shared by every command that reads points.
+pub const INPUT_HELP: &str = "\
+INPUT FORMATS (--input-format auto: by content; see docs/cli.md)
+  text     `x y` per line (the contract's format), CSV/TSV: whitespace and/or one comma; an
+           optional header row (the first non-comment line, every field a name: x,y  X Y);
+           more than two columns only with --columns (1-based numbers, or header names:
+           --columns 1,2  --columns lon,lat); bare \\r line ends (old Mac files) are read.
+  ply      first line `ply`: ASCII or binary little-endian PLY, vertex x y (an edge element,
+           vertex1 vertex2, is the ground truth for lune eval).
+  geojson  first character `{`: a MultiPoint (or Point) geometry, a Feature, a
+           FeatureCollection.
+  node     Triangle's .node: chosen by the .node extension or --input-format node, never
+           guessed from the numbers.
+  Bad files exit 2 naming the line (in a binary PLY body, the byte offset).";
+
+/// `--input-format`: how to read the points.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, ValueEnum)]
+pub enum InputFormat {
+    /// By content: `ply` first line, `{` first character, the `.node` extension; else text.
+    #[default]
+    Auto,
+    /// `x y` lines, CSV or TSV (optional header row, --columns for more columns).
+    #[value(alias = "csv", alias = "tsv", alias = "xy")]
+    Text,
+    /// PLY, ASCII or binary little-endian.
+    Ply,
+    /// Triangle's `.node`.
+    Node,
+    /// GeoJSON MultiPoint.
+    #[value(alias = "json")]
+    Geojson,
+}
+
+impl InputFormat {
+    /// The library's format; `None` for detection.
+    pub fn format(self) -> Option<Format> {
+        match self {
+            InputFormat::Auto => None,
+            InputFormat::Text => Some(Format::Text),
+            InputFormat::Ply => Some(Format::Ply),
+            InputFormat::Node => Some(Format::Node),
+            InputFormat::Geojson => Some(Format::GeoJson),
+        }
+    }
+}
+
+fn parse_columns(s: &str) -> Result<Columns, String> {
+    s.parse()
+}
+
+/// The input options of every command that reads points (`triangulate`, `graph`, `eval`'s
+/// `--points`).
+#[derive(Debug, Clone, Default, Args)]
+pub struct InputArgs {
+    /// How to read FILE: auto (by content), text (x y, CSV, TSV), ply, node, geojson.
+    #[arg(long, value_enum, value_name = "FORMAT", default_value_t = InputFormat::Auto)]
+    pub input_format: InputFormat,
+    /// The columns of x and y in a text table of more than two: 1-based numbers (1,2) or
+    /// header names (x,y).
+    #[arg(long, visible_alias = "input-columns", value_name = "X,Y", value_parser = parse_columns)]
+    pub columns: Option<Columns>,
+}
+
+impl InputArgs {
+    /// The reader's options for `source`.
+    pub fn options(&self, source: &Source) -> formats::Options {
+        formats::Options {
+            format: self.input_format.format(),
+            columns: self.columns.clone(),
+            name: match source {
+                Source::File(p) => Some(p.to_string_lossy().into_owned()),
+                Source::Stdin => None,
+            },
+            allow_empty: false,
+        }
+    }
+}
 
 /// Parsed input points with the bytes they came from (kept to name lines in later errors).
 #[derive(Debug, Clone)]
@@ -25,20 +105,39 @@ pub struct Loaded {
     pub bytes: Vec<u8>,
     /// Wall time of reading and parsing.
     pub parse_time: Duration,
+    /// The format the input was read as, and whether its point lines can be found again in
+    /// `bytes` by the contract's parser (a plain `x y` file): `None` for points made in memory.
+    pub format: Option<(Format, bool)>,
+    /// The edges of a PLY `edge` element, when the input has one.
+    pub truth_edges: Option<Vec<(usize, usize)>>,
 }
 
-/// Reads and parses the points of `source`; no points is an error.
+impl Loaded {
+    /// The 1-based line of input point `index`, for a plain `x y` file.
+    pub fn line_of_point(&self, index: usize) -> Option<usize> {
+        match self.format {
+            Some((_, false)) => None,
+            _ => line_of_point(&self.bytes, index),
+        }
+    }
+}
+
+/// Reads and parses the points of `source` in any format (`input` chooses or detects it); no
+/// points is an error.
 ///
 /// # Errors
-/// [`CliError::Read`] if the source cannot be read, [`CliError::Input`] for bad input.
-pub fn load(source: &Source) -> Result<Loaded, CliError> {
+/// [`CliError::Read`] if the source cannot be read, [`CliError::Format`] for bad input.
+pub fn load(source: &Source, input: &InputArgs) -> Result<Loaded, CliError> {
     let start = Instant::now();
     let bytes = source.read()?;
-    let points = parse_points(&bytes)?;
+    let parsed = formats::read(&bytes, &input.options(source))?;
+    let plain = parsed.line_of_point(&bytes, 0).is_some();
     Ok(Loaded {
-        points,
+        points: parsed.points,
         bytes,
         parse_time: start.elapsed(),
+        format: Some((parsed.format, plain)),
+        truth_edges: parsed.truth_edges,
     })
 }
 
@@ -70,15 +169,26 @@ impl Triangulated {
 /// spread of magnitudes.
 pub fn triangulate_loaded(loaded: &Loaded, algo: Algorithm) -> Result<Triangulated, CliError> {
     let start = Instant::now();
-    let triangulation =
-        triangulate(&loaded.points, algo).map_err(|e| triangulation_error(e, &loaded.bytes))?;
+    let triangulation = triangulate(&loaded.points, algo).map_err(|e| {
+        let line = match e {
+            TriangulationError::NonFinite { index } | TriangulationError::OutOfDomain { index } => {
+                loaded.line_of_point(index)
+            }
+            _ => None,
+        };
+        CliError::Points {
+            message: e.to_string(),
+            line,
+        }
+    })?;
     Ok(Triangulated {
         triangulation,
         time: start.elapsed(),
     })
 }
 
-/// A triangulation error as a CLI error naming the input line of the point at fault.
+/// A triangulation error as a CLI error naming the input line of the point at fault (`bytes`:
+/// a plain `x y` file).
 pub fn triangulation_error(e: TriangulationError, bytes: &[u8]) -> CliError {
     let line = match e {
         TriangulationError::NonFinite { index } | TriangulationError::OutOfDomain { index } => {

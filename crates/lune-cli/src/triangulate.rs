@@ -1,11 +1,14 @@
-//! `lune triangulate [--algo dc|bw] [--format json|svg|none] [--stats] FILE`.
+//! `lune triangulate [--algo dc|bw] [--format json|svg|triangle|none] [-o PREFIX] [--stats] FILE`.
 
 use clap::{Args, ValueEnum};
 use lune_delaunay::{Algorithm, BBox, Triangulation};
 use lune_predicates::Point;
 
 use crate::error::CliError;
-use crate::pipeline::{load, report_duplicates, stderr_line, triangulate_loaded, with_stdout};
+use crate::pipeline::{
+    load, report_duplicates, stderr_line, triangulate_loaded, with_stdout, InputArgs,
+};
+use lune_io::formats::triangle::{write_ele, write_node, write_poly};
 use lune_io::json::{write_triangulation_json, Stats};
 use lune_io::points::Source;
 use lune_io::svg::{Figure, Style};
@@ -18,6 +21,12 @@ OUTPUT
          indices (a duplicate's first occurrence), points echoed exactly (shortest form that
          parses back to the same f64), duplicates included.
   svg    a picture: triangles, edges, points (--voronoi adds the clipped Voronoi cells).
+  triangle  Shewchuk's Triangle files, written to -o PREFIX (required; nothing on stdout):
+         PREFIX.node (every input point, numbered from 0 = lune's input indices, a boundary
+         marker 1 on hull vertices), PREFIX.ele (the ccw triangles), PREFIX.poly (the hull
+         segments; vertices in the .node file). `showme PREFIX` draws them; `lune
+         triangulate PREFIX.node` reads the .node back. The three files appear together or
+         not at all.
   none   nothing; with --stats, times the work alone.
   --stats prints on stderr one JSON line: {\"n\":..,\"parse_s\":..,\"triangulate_s\":..,
   \"output_s\":..,...}; triangulate_s covers everything from parsed points to the finished
@@ -26,6 +35,7 @@ OUTPUT
 EXAMPLES
   printf '0 0\\n1 0\\n0 1\\n1 1\\n' | lune triangulate -
   lune triangulate --algo bw --format svg --voronoi points.txt > dt.svg
+  lune triangulate --format triangle -o mesh points.txt   # mesh.node mesh.ele mesh.poly
   lune triangulate --format none --stats big.txt";
 
 /// Which Delaunay algorithm to run (both give the identical triangulation).
@@ -62,6 +72,8 @@ pub enum TriangulateFormat {
     Json,
     /// An SVG picture: triangles, edges, points.
     Svg,
+    /// Triangle's `.node`, `.ele` and `.poly` files, written to `-o PREFIX`.
+    Triangle,
     /// Nothing on standard output (for timing with --stats).
     None,
 }
@@ -82,9 +94,92 @@ pub struct TriangulateArgs {
     /// enlarged by 10%.
     #[arg(long)]
     pub voronoi: bool,
-    /// Point file (`x y` per line), or `-` for standard input.
+    /// With --format triangle (and only then): write PREFIX.node, PREFIX.ele, PREFIX.poly.
+    #[arg(short = 'o', long = "output", value_name = "PREFIX")]
+    pub output: Option<String>,
+    /// How to read FILE (formats, columns).
+    #[command(flatten)]
+    pub input: InputArgs,
+    /// Point file (any input format, see below), or `-` for standard input.
     #[arg(value_name = "FILE")]
     pub file: String,
+}
+
+/// The hull segments of a triangulation: the edges of exactly one triangle, `i < j`, sorted;
+/// without triangles (fewer than three distinct points, or all collinear) every edge.
+pub fn hull_segments(triangles: &[[u32; 3]], edges: &[[u32; 2]]) -> Vec<(u32, u32)> {
+    if triangles.is_empty() {
+        return edges.iter().map(|&[a, b]| (a, b)).collect();
+    }
+    let mut sides: Vec<(u32, u32)> = triangles
+        .iter()
+        .flat_map(|&[a, b, c]| [(a, b), (b, c), (c, a)])
+        .map(|(a, b)| (a.min(b), a.max(b)))
+        .collect();
+    sides.sort_unstable();
+    let mut out = Vec::new();
+    let mut k = 0;
+    while k < sides.len() {
+        let mut m = k + 1;
+        while m < sides.len() && sides[m] == sides[k] {
+            m += 1;
+        }
+        if m - k == 1 {
+            out.push(sides[k]);
+        }
+        k = m;
+    }
+    out
+}
+
+/// Writes `files` (path, contents) all or none: each goes to `path.part` first, then every
+/// part is renamed into place.
+fn write_all_or_none(files: &[(String, String)]) -> Result<(), CliError> {
+    let parts: Vec<String> = files.iter().map(|(p, _)| format!("{p}.part")).collect();
+    let cleanup = |parts: &[String]| {
+        for p in parts {
+            let _ = std::fs::remove_file(p);
+        }
+    };
+    for ((_, text), part) in files.iter().zip(&parts) {
+        if let Err(e) = std::fs::write(part, text) {
+            cleanup(&parts);
+            return Err(CliError::Output(std::io::Error::new(
+                e.kind(),
+                format!("{part}: {e}"),
+            )));
+        }
+    }
+    for ((path, _), part) in files.iter().zip(&parts) {
+        if let Err(e) = std::fs::rename(part, path) {
+            cleanup(&parts);
+            return Err(CliError::Output(std::io::Error::new(
+                e.kind(),
+                format!("{path}: {e}"),
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The three Triangle files of a triangulation over the input `points`.
+pub fn triangle_files(
+    prefix: &str,
+    points: &[Point],
+    triangles: &[[u32; 3]],
+    edges: &[[u32; 2]],
+) -> Vec<(String, String)> {
+    let segments = hull_segments(triangles, edges);
+    let mut on_hull = vec![false; points.len()];
+    for &(a, b) in &segments {
+        on_hull[a as usize] = true;
+        on_hull[b as usize] = true;
+    }
+    vec![
+        (format!("{prefix}.node"), write_node(points, &on_hull)),
+        (format!("{prefix}.ele"), write_ele(triangles)),
+        (format!("{prefix}.poly"), write_poly(&segments)),
+    ]
 }
 
 /// Edges of a triangulation as `[i, j]` input indices, `i < j`, sorted, no repeats.
@@ -151,7 +246,22 @@ pub fn triangulation_svg(
 /// # Errors
 /// Bad input or usage ([`CliError`], exit 2); a failed write (exit 1, or quiet on a closed pipe).
 pub fn run(args: &TriangulateArgs) -> Result<(), CliError> {
-    let loaded = load(&Source::from_arg(&args.file))?;
+    match (args.format, &args.output) {
+        (TriangulateFormat::Triangle, None) => {
+            return Err(CliError::Usage(
+                "--format triangle writes three files (PREFIX.node, .ele, .poly): give -o PREFIX"
+                    .into(),
+            ))
+        }
+        (f, Some(_)) if f != TriangulateFormat::Triangle => {
+            return Err(CliError::Usage(
+                "-o PREFIX is for --format triangle; the other formats go to standard output"
+                    .into(),
+            ))
+        }
+        _ => {}
+    }
+    let loaded = load(&Source::from_arg(&args.file), &args.input)?;
     let tri = triangulate_loaded(&loaded, args.algo.algorithm())?;
     let t = &tri.triangulation;
     report_duplicates(t);
@@ -169,6 +279,10 @@ pub fn run(args: &TriangulateArgs) -> Result<(), CliError> {
                         tri.to_input(v)
                     });
                 with_stdout(|w| w.write_all(svg.as_bytes()))?
+            }
+            TriangulateFormat::Triangle => {
+                let prefix = args.output.as_deref().unwrap_or("lune");
+                write_all_or_none(&triangle_files(prefix, &loaded.points, &triangles, &edges))?
             }
             TriangulateFormat::None => {}
         }

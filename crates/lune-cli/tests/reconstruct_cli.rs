@@ -349,11 +349,8 @@ fn bad_eval_files_exit_2_name_the_line_and_write_nothing() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("line"));
     let badply = d.join("bad.ply");
-    std::fs::write(
-        &badply,
-        "ply\nformat binary_little_endian 1.0\nend_header\n",
-    )
-    .unwrap();
+    // Binary little-endian PLY is read since issue 16; big-endian is refused at its format line.
+    std::fs::write(&badply, "ply\nformat binary_big_endian 1.0\nend_header\n").unwrap();
     let o = lune(&["eval", "--truth", path(&badply), path(&good)]);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("line 2"));

@@ -72,11 +72,17 @@ pub(crate) fn info() -> Value {
     })
 }
 
-/// `POST /api/import`: the contract's text format, parsed by the CLI's own
-/// parser ([`lune_io::points`]); an empty file gives an empty point set.
+/// `POST /api/import`: any point format the CLI reads, detected by content
+/// ([`lune_io::formats`]: `x y` text, CSV/TSV with a header, bare `\r` line ends,
+/// PLY, GeoJSON); an empty file gives an empty point set.
 pub(crate) fn import(body: &[u8]) -> Result<Value, ApiError> {
-    let points = lune_io::points::parse_point_lines(body)
-        .map_err(|e| ApiError::bad(format!("import: {e}")))?;
+    let options = lune_io::formats::Options {
+        allow_empty: true,
+        ..Default::default()
+    };
+    let points = lune_io::formats::read(body, &options)
+        .map_err(|e| ApiError::bad(format!("import: {e}")))?
+        .points;
     if points.len() > MAX_POINTS {
         return Err(ApiError::new(
             413,
