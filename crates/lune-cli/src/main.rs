@@ -18,9 +18,6 @@ cocircular points, grids) is normal input.";
 const AFTER_LONG_HELP: &str = "\
 INPUT FORMAT
   A file path, or - for standard input. UTF-8 text (a leading byte-order mark is skipped).
-  (Other formats, read by every command that reads points: PLY, CSV/TSV with a header row,
-  more columns with --columns, bare \\r line ends, Triangle's .node, GeoJSON; chosen by
-  content or --input-format. See `lune triangulate --help` and docs/cli.md.)
   One point per line: two finite decimal numbers `x y`, separated by whitespace and/or one
   comma (1 2 | 1,2 | 1, 2). Numbers: 1  -2.5  +1  .5  5.  1e-3  1E+300, rounded to the
   nearest f64. Line ends \\n or \\r\\n. Blank lines and lines starting with # are skipped;
@@ -28,6 +25,9 @@ INPUT FORMAT
   from 0. Rejected (exit 2, the 1-based line named): nan, inf, infinity, 1e999 (overflow),
   hexadecimal, 1,,2, a leading or trailing comma, one or three numbers, invalid UTF-8, a file
   with no points.
+  Other formats, read by every command that reads points: PLY (ASCII, binary little-endian),
+  CSV/TSV with a header row, more columns with --columns, bare \\r line ends, Triangle's
+  .node, GeoJSON; chosen by content or --input-format (`lune triangulate --help`, docs/cli.md).
 
 DUPLICATES AND DEGENERATE SETS
   Exact duplicates (-0 equals 0): the first occurrence stands for all, later copies appear in

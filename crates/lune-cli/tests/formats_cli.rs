@@ -60,9 +60,18 @@ fn json(o: &Output) -> Value {
 }
 
 fn fails(o: &Output, needle: &str) {
-    assert_eq!(o.status.code(), Some(2), "exit status; stderr {}", stderr(o));
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "exit status; stderr {}",
+        stderr(o)
+    );
     assert!(o.stdout.is_empty(), "stdout not empty");
-    assert!(stderr(o).contains(needle), "stderr {:?} lacks {needle:?}", stderr(o));
+    assert!(
+        stderr(o).contains(needle),
+        "stderr {:?} lacks {needle:?}",
+        stderr(o)
+    );
     assert!(!stderr(o).contains("panicked"), "{}", stderr(o));
 }
 
@@ -78,14 +87,24 @@ fn strip_times(v: &mut Value) {
     }
 }
 
-const SQUARE: &[[f64; 2]] = &[[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0], [1.0, 0.5], [0.3, 1.7]];
+const SQUARE: &[[f64; 2]] = &[
+    [0.0, 0.0],
+    [2.0, 0.0],
+    [2.0, 2.0],
+    [0.0, 2.0],
+    [1.0, 0.5],
+    [0.3, 1.7],
+];
 
 fn square_points() -> Vec<Point> {
     SQUARE.iter().map(|&[x, y]| Point::new(x, y)).collect()
 }
 
 fn plain_text() -> String {
-    SQUARE.iter().map(|p| format!("{:?} {:?}\n", p[0], p[1])).collect()
+    SQUARE
+        .iter()
+        .map(|p| format!("{:?} {:?}\n", p[0], p[1]))
+        .collect()
 }
 
 /// `lune triangulate` of the square set in the plain format: the reference output.
@@ -96,15 +115,26 @@ fn reference() -> Vec<u8> {
 #[test]
 fn the_ply_lune_sample_writes_feeds_graph_compare_triangulate_and_eval() {
     let d = dir("sample-ply");
-    let ply = ok(&lune(&["sample", "circle", "--eps", "0.2", "--seed", "4", "--format", "ply"], b""));
+    let ply = ok(&lune(
+        &[
+            "sample", "circle", "--eps", "0.2", "--seed", "4", "--format", "ply",
+        ],
+        b"",
+    ));
     let ply_path = save(&d, "circle.ply", &ply);
-    let txt = ok(&lune(&["sample", "circle", "--eps", "0.2", "--seed", "4"], b""));
+    let txt = ok(&lune(
+        &["sample", "circle", "--eps", "0.2", "--seed", "4"],
+        b"",
+    ));
     let txt_path = save(&d, "circle.txt", &txt);
     // The issue's failing commands, on the very file `lune sample` writes.
     let from_ply = ok(&lune(&["graph", "cr", &ply_path], b""));
     assert_eq!(from_ply, ok(&lune(&["graph", "cr", &txt_path], b"")));
     let cr = save(&d, "cr.json", &from_ply);
-    let ev = json(&lune(&["eval", "--truth", &ply_path, "--format", "json", &cr], b""));
+    let ev = json(&lune(
+        &["eval", "--truth", &ply_path, "--format", "json", &cr],
+        b"",
+    ));
     assert_eq!(ev["edges"]["exact"], Value::Bool(true));
     // compare's JSON, times aside, is the same from either file.
     let untimed = |o: &Output| {
@@ -120,9 +150,16 @@ fn the_ply_lune_sample_writes_feeds_graph_compare_triangulate_and_eval() {
     assert_eq!(ok(&lune(&["graph", "cr", "-"], &ply)), from_ply);
     // A binary little-endian PLY of the same points and edges: the same scores.
     let c = lune_io::ply::read(std::str::from_utf8(&ply).unwrap()).unwrap();
-    let bin = save(&d, "circle-bin.ply", &lune_io::ply::write_binary(&c.points, &c.edges));
+    let bin = save(
+        &d,
+        "circle-bin.ply",
+        &lune_io::ply::write_binary(&c.points, &c.edges),
+    );
     assert_eq!(ok(&lune(&["graph", "cr", &bin], b"")), from_ply);
-    let ev2 = json(&lune(&["eval", "--truth", &bin, "--format", "json", &cr], b""));
+    let ev2 = json(&lune(
+        &["eval", "--truth", &bin, "--format", "json", &cr],
+        b"",
+    ));
     assert_eq!(ev2, ev);
     // eval's --points in another format: a CSV with a header.
     let csv: String = std::iter::once("x,y\n".to_string())
@@ -131,7 +168,12 @@ fn the_ply_lune_sample_writes_feeds_graph_compare_triangulate_and_eval() {
     let csv_path = save(&d, "circle.csv", csv.as_bytes());
     let truth_edges: String = c.edges.iter().map(|(a, b)| format!("{a} {b}\n")).collect();
     let te = save(&d, "truth.txt", truth_edges.as_bytes());
-    let ev3 = json(&lune(&["eval", "--truth", &te, "--points", &csv_path, "--format", "json", &cr], b""));
+    let ev3 = json(&lune(
+        &[
+            "eval", "--truth", &te, "--points", &csv_path, "--format", "json", &cr,
+        ],
+        b"",
+    ));
     assert_eq!(ev3["edges"]["exact"], Value::Bool(true));
 }
 
@@ -144,9 +186,17 @@ fn every_format_gives_the_plain_files_triangulation() {
         .chain(SQUARE.iter().map(|p| format!("{:?},{:?}\r\n", p[0], p[1])))
         .collect();
     let tsv3: String = std::iter::once("id\tx\ty\n".to_string())
-        .chain(SQUARE.iter().enumerate().map(|(i, p)| format!("{i}\t{:?}\t{:?}\n", p[0], p[1])))
+        .chain(
+            SQUARE
+                .iter()
+                .enumerate()
+                .map(|(i, p)| format!("{i}\t{:?}\t{:?}\n", p[0], p[1])),
+        )
         .collect();
-    let cr3: String = SQUARE.iter().map(|p| format!("{:?}\t{:?}\t1\r", p[0], p[1])).collect();
+    let cr3: String = SQUARE
+        .iter()
+        .map(|p| format!("{:?}\t{:?}\t1\r", p[0], p[1]))
+        .collect();
     let node = lune_io::formats::triangle::write_node(&pts, &[]);
     let geo = format!(
         "{{\"type\": \"Feature\", \"properties\": {{}},\n \"geometry\": {{\"type\": \"MultiPoint\", \"coordinates\": [{}]}}}}",
@@ -170,13 +220,28 @@ fn every_format_gives_the_plain_files_triangulation() {
         assert_eq!(ok(&lune(&args, b"")), want, "{name}");
     }
     // A .node on standard input needs --input-format node; a forced format wins over content.
-    assert_eq!(ok(&lune(&["triangulate", "--input-format", "node", "-"], node.as_bytes())), want);
+    assert_eq!(
+        ok(&lune(
+            &["triangulate", "--input-format", "node", "-"],
+            node.as_bytes()
+        )),
+        want
+    );
     fails(&lune(&["triangulate", "-"], node.as_bytes()), "--columns");
-    fails(&lune(&["triangulate", "--input-format", "ply", "-"], plain_text().as_bytes()), "PLY line 1");
+    fails(
+        &lune(
+            &["triangulate", "--input-format", "ply", "-"],
+            plain_text().as_bytes(),
+        ),
+        "PLY line 1",
+    );
     // graph reads them the same way.
     let g = ok(&lune(&["graph", "rng", "-"], plain_text().as_bytes()));
     let node_path = d.join("d.node");
-    assert_eq!(ok(&lune(&["graph", "rng", node_path.to_str().unwrap()], b"")), g);
+    assert_eq!(
+        ok(&lune(&["graph", "rng", node_path.to_str().unwrap()], b"")),
+        g
+    );
 }
 
 #[test]
@@ -188,16 +253,37 @@ fn more_columns_are_refused_with_a_message_naming_the_option() {
     }
     // compare's --columns lays out panels; its input option is --input-columns, and says so.
     fails(&lune(&["compare", "-"], crawl), "--input-columns");
-    ok(&lune(&["compare", "--input-columns", "1,2", "--format", "json", "-"], crawl));
+    ok(&lune(
+        &["compare", "--input-columns", "1,2", "--format", "json", "-"],
+        crawl,
+    ));
     ok(&lune(&["graph", "cr", "--columns", "1,2", "-"], crawl));
-    ok(&lune(&["graph", "cr", "--input-columns", "1,2", "-"], crawl));
+    ok(&lune(
+        &["graph", "cr", "--input-columns", "1,2", "-"],
+        crawl,
+    ));
     // Bad --columns values are usage errors.
-    fails(&lune(&["graph", "cr", "--columns", "0,1", "-"], crawl), "from 1");
-    fails(&lune(&["graph", "cr", "--columns", "1", "-"], crawl), "two columns");
-    fails(&lune(&["graph", "cr", "--columns", "x,y", "-"], crawl), "no header");
-    fails(&lune(&["graph", "cr", "--columns", "1,5", "-"], crawl), "column 5");
+    fails(
+        &lune(&["graph", "cr", "--columns", "0,1", "-"], crawl),
+        "from 1",
+    );
+    fails(
+        &lune(&["graph", "cr", "--columns", "1", "-"], crawl),
+        "two columns",
+    );
+    fails(
+        &lune(&["graph", "cr", "--columns", "x,y", "-"], crawl),
+        "no header",
+    );
+    fails(
+        &lune(&["graph", "cr", "--columns", "1,5", "-"], crawl),
+        "column 5",
+    );
     // The contract's own cases keep their message.
-    fails(&lune(&["triangulate", "-"], b"0 0\n1 2 3\n"), "line 2: expected two numbers `x y`, found 3");
+    fails(
+        &lune(&["triangulate", "-"], b"0 0\n1 2 3\n"),
+        "line 2: expected two numbers `x y`, found 3",
+    );
 }
 
 #[test]
@@ -238,7 +324,10 @@ fn triangle_output_reads_back() {
     let prefix = prefix.to_str().unwrap();
     // Duplicates and a collinear hull point: the .node keeps every input point.
     let text = "0 0\n2 0\n2 2\n0 2\n1 0.5\n1 0\n0.3 1.7\n2 2\n";
-    let o = lune(&["triangulate", "--format", "triangle", "-o", prefix, "-"], text.as_bytes());
+    let o = lune(
+        &["triangulate", "--format", "triangle", "-o", prefix, "-"],
+        text.as_bytes(),
+    );
     assert!(ok(&o).is_empty(), "nothing on stdout");
     let tri = json(&lune(&["triangulate", "-"], text.as_bytes()));
     // The .node reads back (by extension) to the same triangulation, points bit for bit.
@@ -255,7 +344,12 @@ fn triangle_output_reads_back() {
     let triangles = tri["triangles"].as_array().unwrap();
     assert_eq!(rows[0], vec![triangles.len() as u64, 3, 0]);
     for (k, (row, t)) in rows[1..].iter().zip(triangles).enumerate() {
-        let t: Vec<u64> = t.as_array().unwrap().iter().map(|v| v.as_u64().unwrap()).collect();
+        let t: Vec<u64> = t
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_u64().unwrap())
+            .collect();
         assert_eq!(row[0], k as u64);
         assert_eq!(&row[1..], &t[..]);
     }
@@ -286,10 +380,15 @@ fn triangle_output_reads_back() {
     assert_eq!(markers, ["1", "1", "1", "1", "0", "1", "0", "0"]);
     // Collinear input: no triangles, the path as segments.
     let p2 = format!("{prefix}-line");
-    ok(&lune(&["triangulate", "--format", "triangle", "-o", &p2, "-"], b"0 0\n2 0\n1 0\n"));
+    ok(&lune(
+        &["triangulate", "--format", "triangle", "-o", &p2, "-"],
+        b"0 0\n2 0\n1 0\n",
+    ));
     let poly = std::fs::read_to_string(format!("{p2}.poly")).unwrap();
     assert!(poly.contains("\n2 1\n0 0 2 1\n1 1 2 1\n"), "{poly}");
-    assert!(std::fs::read_to_string(format!("{p2}.ele")).unwrap().contains("\n0 3 0\n"));
+    assert!(std::fs::read_to_string(format!("{p2}.ele"))
+        .unwrap()
+        .contains("\n0 3 0\n"));
 }
 
 #[test]
@@ -297,13 +396,38 @@ fn triangle_output_needs_a_prefix_and_writes_nothing_on_bad_input() {
     let d = dir("triangle-bad");
     let prefix = d.join("m");
     let prefix = prefix.to_str().unwrap();
-    fails(&lune(&["triangulate", "--format", "triangle", "-"], b"0 0\n1 0\n0 1\n"), "-o PREFIX");
-    fails(&lune(&["triangulate", "-o", prefix, "-"], b"0 0\n1 0\n0 1\n"), "--format triangle");
-    fails(&lune(&["triangulate", "--format", "triangle", "-o", prefix, "-"], b"0 0\n1 x\n"), "line 2");
+    fails(
+        &lune(
+            &["triangulate", "--format", "triangle", "-"],
+            b"0 0\n1 0\n0 1\n",
+        ),
+        "-o PREFIX",
+    );
+    fails(
+        &lune(&["triangulate", "-o", prefix, "-"], b"0 0\n1 0\n0 1\n"),
+        "--format triangle",
+    );
+    fails(
+        &lune(
+            &["triangulate", "--format", "triangle", "-o", prefix, "-"],
+            b"0 0\n1 x\n",
+        ),
+        "line 2",
+    );
     let left: Vec<_> = std::fs::read_dir(&d).unwrap().collect();
     assert!(left.is_empty(), "files written: {left:?}");
     // An unwritable prefix: exit 1, no part files left.
-    let o = lune(&["triangulate", "--format", "triangle", "-o", "/nonexistent/lune/m", "-"], b"0 0\n1 0\n0 1\n");
+    let o = lune(
+        &[
+            "triangulate",
+            "--format",
+            "triangle",
+            "-o",
+            "/nonexistent/lune/m",
+            "-",
+        ],
+        b"0 0\n1 0\n0 1\n",
+    );
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
 }
 
@@ -311,12 +435,22 @@ fn triangle_output_needs_a_prefix_and_writes_nothing_on_bad_input() {
 fn help_teaches_the_formats() {
     for cmd in ["triangulate", "graph", "compare", "eval"] {
         let h = String::from_utf8(ok(&lune(&[cmd, "--help"], b""))).unwrap();
-        for needle in ["--input-format", "INPUT FORMATS", "ply", "geojson", ".node", "header"] {
+        for needle in [
+            "--input-format",
+            "INPUT FORMATS",
+            "ply",
+            "geojson",
+            ".node",
+            "header",
+        ] {
             assert!(h.contains(needle), "{cmd} --help lacks {needle:?}");
         }
     }
     let h = String::from_utf8(ok(&lune(&["triangulate", "--help"], b""))).unwrap();
-    assert!(h.contains("--format triangle") || h.contains("triangle"), "{h}");
+    assert!(
+        h.contains("--format triangle") || h.contains("triangle"),
+        "{h}"
+    );
     assert!(h.contains("PREFIX.node"));
 }
 
@@ -333,16 +467,29 @@ fn post(addr: SocketAddr, body: &[u8]) -> (u16, Value) {
     let mut out = Vec::new();
     s.read_to_end(&mut out).unwrap();
     let split = out.windows(4).position(|w| w == b"\r\n\r\n").unwrap();
-    let status: u16 = String::from_utf8_lossy(&out[..split]).split(' ').nth(1).unwrap().parse().unwrap();
+    let status: u16 = String::from_utf8_lossy(&out[..split])
+        .split(' ')
+        .nth(1)
+        .unwrap()
+        .parse()
+        .unwrap();
     let head = String::from_utf8_lossy(&out[..split]).to_ascii_lowercase();
     assert!(!head.contains("chunked"), "a plain body");
-    (status, serde_json::from_slice(&out[split + 4..]).expect("JSON"))
+    (
+        status,
+        serde_json::from_slice(&out[split + 4..]).expect("JSON"),
+    )
 }
 
 #[test]
 fn the_page_imports_every_detected_format() {
     use lune_cli::serve::{ServeOptions, Server};
-    let server = Server::bind(ServeOptions { port: 0, threads: 1, verbose: false }).unwrap();
+    let server = Server::bind(ServeOptions {
+        port: 0,
+        threads: 1,
+        verbose: false,
+    })
+    .unwrap();
     let addr = server.addr();
     let handle = server.handle();
     let thread = std::thread::spawn(move || server.run());

@@ -10,6 +10,7 @@ use lune_io::points::{format_point, parse_points};
 
 /// The `parse` fuzz target's property on one input (see the module docs).
 fn check_parse(bytes: &[u8]) {
+    check_formats(bytes);
     let lines = 1 + bytes.iter().filter(|&&b| b == b'\n').count();
     match parse_points(bytes) {
         Ok(points) => {
@@ -28,6 +29,49 @@ fn check_parse(bytes: &[u8]) {
                 assert!((1..=lines).contains(&l), "{e} names line {l} of {lines}");
             }
         }
+    }
+}
+
+/// Every reader of `lune_io::formats`, detected and forced, with and without chosen columns:
+/// finite points, or an error whose line (or byte offset) lies inside the input.
+fn check_formats(bytes: &[u8]) {
+    use lune_io::formats::{read, Format, Location, Options};
+    let lines = 1 + bytes.iter().filter(|&&b| b == b'\n' || b == b'\r').count();
+    let mut forced = vec![None];
+    forced.extend(Format::ALL.map(Some));
+    for format in forced {
+        for columns in [None, "1,2".parse().ok()] {
+            let opts = Options {
+                format,
+                columns,
+                name: None,
+                allow_empty: true,
+            };
+            match read(bytes, &opts) {
+                Ok(input) => assert!(input.points.iter().all(|p| p.is_finite())),
+                Err(e) => {
+                    assert!(!e.to_string().is_empty());
+                    match e.location() {
+                        Some(Location::Line(l)) => assert!((1..=lines).contains(&l), "{e}"),
+                        Some(Location::Byte(b)) => assert!(b <= bytes.len(), "{e}"),
+                        None => {}
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Seed `corpus/parse/binary-le.ply` cut short: the byte offset of the cut row.
+#[test]
+fn seed_binary_ply_cut_short() {
+    let pts = [
+        lune_predicates::Point::new(0.0, 0.0),
+        lune_predicates::Point::new(1.0, 0.5),
+    ];
+    let bin = lune_io::ply::write_binary(&pts, &[(0, 1)]);
+    for cut in 0..bin.len() {
+        check_parse(&bin[..cut]);
     }
 }
 

@@ -1,6 +1,6 @@
-//! The `parse` target: the CLI's point parser (`lune_io::points`) on
-//! arbitrary bytes, and a round trip of arbitrary `f64`s through the
-//! printed form.
+//! The `parse` target: the CLI's point parser (`lune_io::points`) and every
+//! reader of `lune_io::formats` on arbitrary bytes, and round trips of
+//! arbitrary `f64`s through the printed forms of every format.
 //!
 //! # Property
 //! 1. `parse_points(bytes)` returns (never panics) either points or an
@@ -15,6 +15,9 @@
 //!    printed (shortest form `{:?}` or exponent form `{:e}`, an optional `+`,
 //!    separators ` `, `,`, ` , ` or tab, `\n` or `\r\n`, an optional trailing
 //!    comment) and parsed back to the identical bits (`-0.0` included).
+//! 3. Every reader of `lune_io::formats` (text tables with columns, PLY
+//!    ASCII and binary, Triangle's `.node`, GeoJSON), by detection and
+//!    forced, on the same bytes: see [`check_formats`].
 
 use crate::print::{bytes_lit, test_fn};
 use lune_io::points::{format_point, line_of_point, parse_point_lines, parse_points, InputError};
@@ -129,7 +132,8 @@ pub fn check(case: &ParseCase) -> Result<(), String> {
             }
         }
     }
-    round_trip(bytes)
+    round_trip(bytes)?;
+    check_formats(bytes)
 }
 
 /// Property 2 on the `f64`s made from the bytes.
@@ -187,4 +191,121 @@ fn round_trip(bytes: &[u8]) -> Result<(), String> {
             "format_point round trip failed: {text:?} -> {other:?}"
         )),
     }
+}
+
+/// Property 3: every reader of `lune_io::formats` on the same bytes.
+///
+/// - `formats::read`, by detection and forced to each format, with no columns and with
+///   `1,2` / `2,1`, returns (never panics) points, all finite, or an error with a message
+///   and a place inside the file (a line no later than the last, a byte offset no later
+///   than the end);
+/// - a file the contract's parser accepts reads identically by detection (bits, order);
+/// - points made from the bytes, written as binary and ASCII PLY, as a Triangle `.node`, as
+///   GeoJSON, as a CSV with a header, with bare `\r` line ends and as a three-column table,
+///   read back bit for bit.
+pub fn check_formats(bytes: &[u8]) -> Result<(), String> {
+    use lune_io::formats::{self, Columns, Format, Location, Options};
+    let lines = 1 + bytes.iter().filter(|&&b| b == b'\n' || b == b'\r').count();
+    let columns: [Option<Columns>; 3] = [
+        None,
+        "1,2".parse().ok(),
+        "2,1".parse().ok(),
+    ];
+    let mut forced: Vec<Option<Format>> = vec![None];
+    forced.extend(Format::ALL.iter().copied().map(Some));
+    for format in &forced {
+        for cols in &columns {
+            let opts = Options {
+                format: *format,
+                columns: cols.clone(),
+                name: None,
+                allow_empty: true,
+            };
+            match formats::read(bytes, &opts) {
+                Ok(input) => {
+                    if let Some(p) = input.points.iter().find(|p| !p.is_finite()) {
+                        return Err(format!("{format:?} {cols:?}: accepted {p:?}"));
+                    }
+                    if let Some(edges) = &input.truth_edges {
+                        let n = input.points.len();
+                        if edges.iter().any(|&(a, b)| a >= n || b >= n) {
+                            return Err(format!("{format:?}: an edge out of range"));
+                        }
+                    }
+                }
+                Err(e) => {
+                    if e.to_string().is_empty() {
+                        return Err(format!("empty message for {e:?}"));
+                    }
+                    match e.location() {
+                        Some(Location::Line(l)) if l == 0 || l > lines => {
+                            return Err(format!("{format:?} {cols:?}: {e} names line {l} of {lines}"))
+                        }
+                        Some(Location::Byte(b)) if b > bytes.len() => {
+                            return Err(format!("{e} names byte {b} of {}", bytes.len()))
+                        }
+                        _ => {}
+                    }
+                }
+            }
+        }
+    }
+    if let Ok(points) = parse_points(bytes) {
+        match formats::read(bytes, &Options::default()) {
+            Ok(input) if input.format == Format::Text && same_bits(&input.points, &points) => {}
+            other => return Err(format!("a contract file read otherwise by detection: {other:?}")),
+        }
+    }
+    formats_round_trip(bytes)
+}
+
+fn formats_round_trip(bytes: &[u8]) -> Result<(), String> {
+    use lune_io::formats::{self, triangle, Format, Options};
+    let values: Vec<f64> = bytes
+        .chunks_exact(8)
+        .map(|c| f64::from_bits(u64::from_le_bytes(c.try_into().unwrap_or([0; 8]))))
+        .filter(|x| x.is_finite())
+        .collect();
+    let points: Vec<Point> = values
+        .chunks(2)
+        .map(|c| Point::new(c[0], *c.get(1).unwrap_or(&c[0])))
+        .take(64)
+        .collect();
+    if points.is_empty() {
+        return Ok(());
+    }
+    let n = points.len();
+    let edges: Vec<(usize, usize)> = (0..n).map(|i| (i, (i + 1) % n)).collect();
+    let check = |what: &str, data: &[u8], opts: Options| -> Result<(), String> {
+        match formats::read(data, &opts) {
+            Ok(input) if same_bits(&input.points, &points) => Ok(()),
+            other => Err(format!("{what} does not read back: {other:?}")),
+        }
+    };
+    let auto = Options::default;
+    let bin = lune_io::ply::write_binary(&points, &edges);
+    check("binary PLY", &bin, auto())?;
+    match lune_io::ply::read_bytes(&bin) {
+        Ok(c) if c.edges == edges => {}
+        other => return Err(format!("binary PLY edges: {other:?}")),
+    }
+    check("ASCII PLY", lune_io::ply::write(&points, &edges).as_bytes(), auto())?;
+    let node = triangle::write_node(&points, &[true]);
+    let node_opts = Options {
+        format: Some(Format::Node),
+        ..Options::default()
+    };
+    check("Triangle .node", node.as_bytes(), node_opts)?;
+    let coords: Vec<String> = points.iter().map(|p| format!("[{:?},{:?}]", p.x, p.y)).collect();
+    let geo = format!("{{\"type\":\"MultiPoint\",\"coordinates\":[{}]}}", coords.join(","));
+    check("GeoJSON", geo.as_bytes(), auto())?;
+    let rows: Vec<String> = points.iter().map(|p| format!("{:?},{:?}", p.x, p.y)).collect();
+    check("CSV", format!("x,y\n{}\n", rows.join("\n")).as_bytes(), auto())?;
+    check("bare CR", format!("{}\r", rows.join("\r")).as_bytes(), auto())?;
+    let three: Vec<String> = points.iter().map(|p| format!("7\t{:?}\t{:?}", p.x, p.y)).collect();
+    let cols = Options {
+        columns: "2,3".parse().ok(),
+        ..Options::default()
+    };
+    check("three columns", format!("{}\n", three.join("\n")).as_bytes(), cols)
 }

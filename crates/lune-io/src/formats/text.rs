@@ -114,15 +114,15 @@ fn body_of(raw: &[u8]) -> Option<&str> {
 
 /// The first line with content (not blank, not a comment): its number and its fields, when
 /// it is UTF-8 and splits cleanly.
-fn first_content_line(text: &[u8]) -> Option<(usize, &[u8], Option<Vec<&str>>)> {
+fn first_content_line(text: &[u8]) -> Option<(usize, Option<Vec<&str>>)> {
     for (n, raw) in lines(text) {
         let Some(body) = body_of(raw) else {
-            return Some((n, raw, None));
+            return Some((n, None));
         };
         if body.bytes().all(is_blank) {
             continue;
         }
-        return Some((n, raw, split_fields(body, n).ok()));
+        return Some((n, split_fields(body, n).ok()));
     }
     None
 }
@@ -150,12 +150,12 @@ pub(super) fn read(bytes: &[u8], columns: Option<&Columns>) -> Result<Text, Form
     };
     let first = first_content_line(&text);
     let header: Option<(usize, Vec<String>)> = match &first {
-        Some((n, _, Some(fields))) if fields.len() >= 2 && fields.iter().all(|f| is_name(f)) => {
+        Some((n, Some(fields))) if fields.len() >= 2 && fields.iter().all(|f| is_name(f)) => {
             Some((*n, fields.iter().map(|f| unquote(f).to_string()).collect()))
         }
         _ => None,
     };
-    let first_line = first.as_ref().map(|(n, _, _)| *n);
+    let first_line = first.as_ref().map(|(n, _)| *n);
     if let Some(c) = columns {
         return read_columns(&text, c, header.as_ref()).map(|points| Text {
             points,
