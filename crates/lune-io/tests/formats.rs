@@ -200,6 +200,18 @@ fn bad_column_choices_and_ragged_tables() {
             y: Column::Name("y".into())
         })
     );
+    // A column 0 built by hand (not through `FromStr`) is refused, not a panic.
+    let zero = Options {
+        columns: Some(Columns {
+            x: Column::Number(0),
+            y: Column::Number(1),
+        }),
+        ..Options::default()
+    };
+    assert!(matches!(
+        read(b"1 2\n", &zero),
+        Err(FormatError::Options(_))
+    ));
     // Columns on a format without columns.
     let opts = Options {
         columns: Some("1,2".parse().unwrap()),

@@ -222,7 +222,9 @@ fn lines_start(text: &[u8], n: usize) -> usize {
 /// The 0-based index of a chosen column.
 fn resolve(c: &Column, header: Option<&(usize, Vec<String>)>) -> Result<usize, FormatError> {
     match c {
-        Column::Number(k) => Ok(k - 1),
+        Column::Number(k) => k
+            .checked_sub(1)
+            .ok_or_else(|| FormatError::Options("--columns: columns are numbered from 1".into())),
         Column::Name(name) => {
             let Some((_, names)) = header else {
                 return Err(FormatError::Options(format!(
