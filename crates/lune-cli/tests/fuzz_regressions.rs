@@ -93,3 +93,14 @@ fn seed_number_forms_round_trip() {
     check_parse(b"+1 -2.5\n.5 5.\n1e-3 1E+300\n-0 0\n4.9e-324 1.7976931348623157e308\n");
     assert_eq!(parse_points(b"4.9e-324 -0\n").unwrap()[0].x.to_bits(), 1);
 }
+
+/// Found by `cargo fuzz` (see fuzz/README.md): a lone `\r` inside a comment line made the
+/// file look like one with bare `\r` line ends, and detection read `4 1` as a point the
+/// contract's parser (rightly) skips as part of the comment.
+#[test]
+fn fuzz_parse_b10e2f8d() {
+    check_parse(b"#\r4  1 # corer\n\n0, 1\n");
+    let bytes = b"#\r4  1 # corer\n\n0, 1\n";
+    let read = lune_io::formats::read(bytes, &Default::default()).expect("a contract file");
+    assert_eq!(read.points, parse_points(bytes).expect("contract"));
+}
