@@ -4,7 +4,7 @@
 use clap::{Parser, Subcommand};
 
 use lune_cli::error::CliError;
-use lune_cli::pipeline::warn;
+use lune_cli::pipeline::{warn, INPUT_HELP};
 use lune_cli::{graph, triangulate};
 
 const ABOUT: &str = "Exact Delaunay triangulations, neighbourhood graphs and curve reconstruction.";
@@ -25,6 +25,9 @@ INPUT FORMAT
   from 0. Rejected (exit 2, the 1-based line named): nan, inf, infinity, 1e999 (overflow),
   hexadecimal, 1,,2, a leading or trailing comma, one or three numbers, invalid UTF-8, a file
   with no points.
+  Other formats, read by every command that reads points: PLY (ASCII, binary little-endian),
+  CSV/TSV with a header row, more columns with --columns, bare \\r line ends, Triangle's
+  .node, GeoJSON; chosen by content or --input-format (`lune triangulate --help`, docs/cli.md).
 
 DUPLICATES AND DEGENERATE SETS
   Exact duplicates (-0 equals 0): the first occurrence stands for all, later copies appear in
@@ -62,13 +65,14 @@ struct Cli {
 #[derive(Debug, Subcommand)]
 enum Command {
     /// Delaunay triangulation of a point file, as JSON, SVG, or nothing (--stats timings).
-    #[command(after_long_help = triangulate::AFTER_HELP)]
+    #[command(after_long_help = format!("{}\n\n{}", triangulate::AFTER_HELP, INPUT_HELP))]
     Triangulate(triangulate::TriangulateArgs),
     /// A neighbourhood graph (delaunay, gabriel, rng, beta=B, nng, emst, crust, cr, ...) of a point file.
     #[command(after_long_help = graph::after_help())]
     Graph(graph::GraphArgs),
     /// Every graph of the same points side by side: one SVG or HTML page with a table (or JSON).
-    #[command(after_long_help = lune_cli::compare::AFTER_HELP)]
+    #[command(after_long_help = format!("{}\n\n{}", lune_cli::compare::AFTER_HELP,
+        INPUT_HELP.replace("--columns", "--input-columns")))]
     Compare(lune_cli::compare::CompareArgs),
     /// Start here: sample a curve (and a noisy copy), run every graph, CR and CRWN, write pages.
     #[command(after_long_help = lune_cli::demo::AFTER_HELP)]
@@ -80,7 +84,7 @@ enum Command {
     #[command(after_long_help = lune_cli::sample::AFTER_HELP)]
     Sample(lune_cli::sample::SampleArgs),
     /// Score a reconstruction (graph JSON or edges) against the truth: exact match, F1, distances.
-    #[command(after_long_help = lune_cli::eval::AFTER_HELP)]
+    #[command(after_long_help = format!("{}\n\n{}", lune_cli::eval::AFTER_HELP, INPUT_HELP))]
     Eval(lune_cli::eval::EvalArgs),
     /// The reconstruction experiment: every algorithm on synthetic sweeps and curve-data; CSV, tables, charts.
     #[command(after_long_help = lune_cli::experiment::AFTER_HELP)]
