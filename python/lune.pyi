@@ -5,6 +5,7 @@ or integer dtype and any strides, or a sequence of (x, y) pairs. Results are
 read-only numpy arrays in the input's units; indices are int64 input indices.
 """
 
+import os
 from typing import Any, Literal, Optional, Sequence, Union, final
 
 import numpy as np
@@ -14,7 +15,7 @@ __version__: str
 
 __all__ = [
     "Error", "__version__", "Graph", "Sample", "Triangulation", "Voronoi", "evaluate", "graph",
-    "methods", "reconstruct", "sample", "shapes", "triangulate", "voronoi",
+    "methods", "read", "reconstruct", "sample", "shapes", "triangulate", "voronoi",
 ]
 
 _ArrayLike = Union[npt.ArrayLike, Sequence[Sequence[float]]]
@@ -201,3 +202,10 @@ def evaluate(
     truth_edges: _ArrayLike,
 ) -> dict[str, Any]:
     """Scores a reconstruction against the truth (as `lune eval`)."""
+
+def read(
+    source: Union[str, "os.PathLike[str]", bytes],
+    format: Optional[Literal["auto", "text", "csv", "tsv", "xy", "ply", "node", "geojson"]] = None,
+    columns: Optional[str] = None,
+) -> tuple[_F64, Optional[_I64]]:
+    """Reads a point file in any format the `lune` commands read: (points, truth edges or None)."""

@@ -24,6 +24,7 @@ use pyo3::types::PyDict;
 
 mod input;
 mod methods;
+mod read;
 mod voronoi;
 mod workbench;
 
@@ -362,5 +363,6 @@ fn lune(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(workbench::sample, m)?)?;
     m.add_function(wrap_pyfunction!(workbench::shapes, m)?)?;
     m.add_function(wrap_pyfunction!(workbench::evaluate, m)?)?;
+    m.add_function(wrap_pyfunction!(read::read, m)?)?;
     Ok(())
 }

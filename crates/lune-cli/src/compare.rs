@@ -608,6 +608,8 @@ mod tests {
             points,
             bytes: Vec::new(),
             parse_time: Duration::ZERO,
+            format: None,
+            truth_edges: None,
         };
         let tri = triangulate_loaded(&loaded, Algorithm::DivideAndConquer).expect("triangulates");
         let kinds: Vec<Spec> = kinds.split(',').map(|k| k.parse().expect("kind")).collect();

@@ -488,6 +488,7 @@ fn the_page_imports_every_detected_format() {
         port: 0,
         threads: 1,
         verbose: false,
+        ..ServeOptions::default()
     })
     .unwrap();
     let addr = server.addr();
