@@ -706,3 +706,46 @@ fn graph_cr_svg_draws_the_deleted_edges_dashed() {
     let rng_svg = ok(&lune(&["graph", "rng", "--format", "svg", path(&pts)]));
     assert!(!rng_svg.contains("class=\"deleted\"") && rng_svg.contains("class=\"scale-bar\""));
 }
+
+/// Issue 19 item 2 and issue 17 item 3: constructions out of range made methods refuse valid
+/// input. The crust on near-collinear points (slivers with circumcentres beyond 2^150) and on
+/// a zigzag's straight legs, `curve-noisy` on points a few 1e-21 off a line, and the whole
+/// `lune demo --shape zigzag`: each now succeeds.
+#[test]
+fn reconstructions_never_refuse_valid_input_for_a_construction_out_of_range() {
+    let d = dir("construction-range");
+    let mut near = String::new();
+    for i in 0..40 {
+        let x = 0.1 * f64::from(i);
+        near.push_str(&format!("{x:?} {:?}\n", x / 3.0));
+    }
+    near.push_str("1 5\n");
+    let files = [
+        ("near-collinear.txt", near),
+        (
+            "tiny-y.txt",
+            "0 0\n1 7e-21\n2 3e-21\n3 1e-20\n4 6e-21\n".to_string(),
+        ),
+        (
+            "zigzag.txt",
+            ok(&lune(&["sample", "zigzag", "--spacing", "0.05"])),
+        ),
+    ];
+    for (name, text) in &files {
+        let f = d.join(name);
+        std::fs::write(&f, text).unwrap();
+        for kind in ["crust", "nn-crust", "conservative-crust", "cr", "crwn", "curve", "curve-noisy"] {
+            let o = lune(&["graph", kind, path(&f), "--format", "none"]);
+            assert_eq!(
+                o.status.code(),
+                Some(0),
+                "{kind} on {name}: {}",
+                String::from_utf8_lossy(&o.stderr)
+            );
+        }
+    }
+    let o = lune_in(&d, &["demo", "--shape", "zigzag"]);
+    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    let help = ok(&lune(&["demo", "--help"]));
+    assert!(help.contains("zigzag"), "demo --help names every accepted shape");
+}

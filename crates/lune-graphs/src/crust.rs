@@ -1,8 +1,7 @@
 //! The crust (Amenta–Bern–Eppstein 1998).
 
 use crate::{Graph, GraphError};
-use lune_delaunay::{triangulate, Algorithm, Point, Triangulation, TriangulationError};
-use lune_predicates::domain::{in_domain, MAX_DEGREE};
+use lune_delaunay::{triangulate, Algorithm, Point, Triangulation};
 
 /// The crust of the triangulation's points.
 ///
@@ -11,11 +10,14 @@ use lune_predicates::domain::{in_domain, MAX_DEGREE};
 /// Delaunay triangles). The crust is the set of edges of the Delaunay
 /// triangulation of `points ∪ V` whose two end points are both input
 /// points. lune's choices: only the finite Voronoi vertices are added (a hull
-/// site's cell has rays, whose points at infinity are not points); a Voronoi
-/// vertex equal to an input point merges into it; a Voronoi vertex coordinate
-/// below `2^-150` in magnitude is flushed to 0 (it is rounding residue of
-/// an inexact construction, and outside the triangulation's domain); the
-/// second triangulation uses lune's tie-break like the first.
+/// site's cell has rays, whose points at infinity are not points; and a
+/// circumcentre whose construction overflows `f64`, possible only for a sliver
+/// on a set spanning some 2^1000, is left out with them); a Voronoi vertex
+/// equal to an input point merges into it; the second triangulation uses
+/// lune's tie-break like the first. It takes every finite point set (the
+/// predicates are exact on all of `f64`), so a far circumcentre of a sliver —
+/// Kettner's near-collinear sets, the straight legs of a zigzag — is a point
+/// like any other.
 ///
 /// # Exactness
 /// The circumcentres are *inexact* constructions (a few ulps off for
@@ -24,9 +26,8 @@ use lune_predicates::domain::{in_domain, MAX_DEGREE};
 /// samples with the computed Voronoi vertices.
 ///
 /// # Errors
-/// [`GraphError::Triangulation`] if a Voronoi vertex leaves the
-/// triangulation's domain (|coordinate| > 2^150: a near-degenerate sliver
-/// on the hull).
+/// [`GraphError::Triangulation`] only if the second triangulation refuses its
+/// points: more than [`lune_delaunay::MAX_POINTS`] of them.
 ///
 /// # Complexity
 /// O(n log n): a second triangulation of about 3n points.
@@ -49,25 +50,14 @@ use lune_predicates::domain::{in_domain, MAX_DEGREE};
 pub fn crust(t: &Triangulation) -> Result<Graph, GraphError> {
     let n = t.points().len();
     let mut all: Vec<Point> = t.points().to_vec();
-    let tiny = 7.006_492_321_624_085e-46; // 2^-150
-    let flush = |c: f64| if c.abs() < tiny { 0.0 } else { c };
     all.extend(
         t.voronoi()
             .vertices()
             .iter()
-            .map(|v| Point::new(flush(v.x), flush(v.y))),
+            .copied()
+            .filter(|v| v.is_finite()),
     );
-    // The second triangulation must not be rescaled: its points would then
-    // not all lie in the domain at the first one's scale (a Voronoi vertex
-    // far out on a sliver), and the crust reports that vertex instead.
-    let big = match triangulate(&all, Algorithm::DivideAndConquer) {
-        Ok(big) if big.scale().is_identity() => big,
-        Ok(_)
-        | Err(TriangulationError::DynamicRange { .. } | TriangulationError::NonFinite { .. }) => {
-            return Err(first_out_of_domain(&all, n))
-        }
-        Err(e) => return Err(GraphError::Triangulation(e)),
-    };
+    let big = triangulate(&all, Algorithm::DivideAndConquer)?;
     let mut is_vertex = vec![false; n];
     for v in t.vertices() {
         is_vertex[v.index()] = true;
@@ -79,18 +69,4 @@ pub fn crust(t: &Triangulation) -> Result<Graph, GraphError> {
         .filter(|&(a, b)| (a as usize) < n && (b as usize) < n)
         .collect();
     Ok(Graph::from_edges(is_vertex, edges))
-}
-
-/// The error for the first point of `all` (the `n` triangulated points, then
-/// the Voronoi vertices) that is not finite or lies outside the exact domain.
-fn first_out_of_domain(all: &[Point], n: usize) -> GraphError {
-    let bad = all
-        .iter()
-        .position(|&p| !p.is_finite() || !in_domain(&[p], MAX_DEGREE))
-        .expect("a point set that needs rescaling has a point outside the domain");
-    if bad >= n {
-        GraphError::VoronoiVertexOutOfDomain { triangle: bad - n }
-    } else {
-        GraphError::Triangulation(TriangulationError::OutOfDomain { index: bad })
-    }
 }

@@ -110,14 +110,8 @@ use core::fmt;
 pub enum GraphError {
     /// A beta below 1, NaN, infinite or above `MAX_BETA = 2^64`.
     InvalidBeta(f64),
-    /// A Voronoi vertex (the circumcentre of triangle `triangle`, an inexact
-    /// construction) lies outside the triangulation's domain, so the crust's
-    /// second triangulation cannot be built.
-    VoronoiVertexOutOfDomain {
-        /// The triangle ([`lune_delaunay::FaceId`] index) whose circumcentre it is.
-        triangle: usize,
-    },
-    /// The crust's second triangulation failed otherwise.
+    /// The crust's second triangulation refused its points (more than
+    /// [`lune_delaunay::MAX_POINTS`]).
     Triangulation(lune_delaunay::TriangulationError),
 }
 
@@ -125,11 +119,6 @@ impl fmt::Display for GraphError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             GraphError::InvalidBeta(b) => write!(f, "beta must be a number in [1, 2^64], got {b}"),
-            GraphError::VoronoiVertexOutOfDomain { triangle } => write!(
-                f,
-                "the Voronoi vertex of triangle {triangle} lies outside the exact domain \
-                 (|coordinate| > 2^150); the crust cannot be built"
-            ),
             GraphError::Triangulation(e) => write!(f, "crust triangulation failed: {e}"),
         }
     }

@@ -101,32 +101,22 @@ fn check_all(points: &[Point]) -> Result<(), String> {
     )?;
     if points.len() <= 24 {
         // The crust oracle is O(m³) on m ≈ 3n points.
-        match g::crust(&t) {
-            Ok(c) => {
-                let flushed: Vec<[f64; 2]> = vor
-                    .iter()
-                    .map(|v| {
-                        v.map(|c| {
-                            if c.abs() < 7.006_492_321_624_085e-46 {
-                                0.0
-                            } else {
-                                c
-                            }
-                        })
-                    })
-                    .collect();
-                let (cs, cw) = o::crust_bounds(&a, &flushed);
-                let ce = c.edges();
-                if !cs.iter().all(|e| ce.binary_search(e).is_ok())
-                    || !ce.iter().all(|e| cw.binary_search(e).is_ok())
-                {
-                    return Err(format!(
-                        "crust outside its bounds: {ce:?} strong {cs:?} weak {cw:?} of {a:?}"
-                    ));
-                }
-            }
-            Err(g::GraphError::VoronoiVertexOutOfDomain { .. }) => {}
-            Err(e) => return Err(format!("crust failed: {e}")),
+        // Every finite set has a crust (issue 19 item 2: a far circumcentre used to be
+        // refused); the crust triangulates the samples and the finite Voronoi vertices.
+        let c = g::crust(&t).map_err(|e| format!("crust failed: {e}"))?;
+        let finite: Vec<[f64; 2]> = vor
+            .iter()
+            .copied()
+            .filter(|v| v.iter().all(|c| c.is_finite()))
+            .collect();
+        let (cs, cw) = o::crust_bounds(&a, &finite);
+        let ce = c.edges();
+        if !cs.iter().all(|e| ce.binary_search(e).is_ok())
+            || !ce.iter().all(|e| cw.binary_search(e).is_ok())
+        {
+            return Err(format!(
+                "crust outside its bounds: {ce:?} strong {cs:?} weak {cw:?} of {a:?}"
+            ));
         }
     }
     // The fused path (one scan, Kruskal on the RNG, NNG from the tree)

@@ -185,27 +185,17 @@ pub fn check(case: &GraphsCase) -> Result<(), String> {
         }
     })?;
     if a.len() <= CRUST_ORACLE_MAX {
-        match g::crust(&t) {
-            Ok(c) => {
-                // The crust triangulates samples and Voronoi vertices; a vertex
-                // coordinate below 2^-150 is flushed to zero there (its docs).
-                let min_abs = crate::bytes::pow2(-150);
-                let flushed: Vec<[f64; 2]> = finite
-                    .iter()
-                    .map(|v| v.map(|c| if c.abs() < min_abs { 0.0 } else { c }))
-                    .collect();
-                let (cs, cw) = o::crust_bounds(a, &flushed);
-                let ce = c.edges();
-                if !cs.iter().all(|e| ce.binary_search(e).is_ok())
-                    || !ce.iter().all(|e| cw.binary_search(e).is_ok())
-                {
-                    return Err(format!(
-                        "crust outside its bounds: {ce:?} strong {cs:?} weak {cw:?}"
-                    ));
-                }
-            }
-            Err(g::GraphError::VoronoiVertexOutOfDomain { .. }) => {}
-            Err(e) => return Err(format!("crust failed: {e}")),
+        // Every finite set has a crust: the samples and the finite Voronoi vertices,
+        // triangulated (issue 19 item 2: a far circumcentre used to be refused).
+        let c = g::crust(&t).map_err(|e| format!("crust failed: {e}"))?;
+        let (cs, cw) = o::crust_bounds(a, &finite);
+        let ce = c.edges();
+        if !cs.iter().all(|e| ce.binary_search(e).is_ok())
+            || !ce.iter().all(|e| cw.binary_search(e).is_ok())
+        {
+            return Err(format!(
+                "crust outside its bounds: {ce:?} strong {cs:?} weak {cw:?}"
+            ));
         }
     }
     let cert = g::hierarchy(&t).map_err(|e| e.to_string())?;
