@@ -1,7 +1,11 @@
 //! Orientation and in-circle, through `robust`, and the symbolically
 //! perturbed in-circle that makes the Delaunay triangulation unique.
 
-use crate::bounds::{certified_sign, INCIRCLE_ERRBOUND_A, ORIENT_ERRBOUND_A};
+use crate::bounds::{
+    certified_sign, INCIRCLE_ERRBOUND_A, ORIENT_ERRBOUND_A, UNDERFLOW_2, UNDERFLOW_4,
+};
+use crate::domain::fits;
+use crate::dyadic::{integers, Int};
 use crate::errorfree::Proof;
 use crate::integer::in_circle_integer;
 use crate::point::{lexicographic, Point};
@@ -95,7 +99,7 @@ pub fn orient2d(a: Point, b: Point, c: Point) -> Orientation {
     let detleft = (a.x - c.x) * (b.y - c.y);
     let detright = (a.y - c.y) * (b.x - c.x);
     let det = detleft - detright;
-    let bound = ORIENT_ERRBOUND_A * (detleft.abs() + detright.abs());
+    let bound = ORIENT_ERRBOUND_A * (detleft.abs() + detright.abs()) + UNDERFLOW_2;
     if det > bound {
         Orientation::CounterClockwise
     } else if -det > bound {
@@ -116,13 +120,33 @@ fn orient2d_exact(a: Point, b: Point, c: Point, det: f64) -> Orientation {
     } else {
         None
     };
-    let sign =
-        error_free.unwrap_or_else(|| robust_sign(robust::orient2d(coord(a), coord(b), coord(c))));
+    let sign = error_free.unwrap_or_else(|| {
+        if fits([a.x, a.y, b.x, b.y, c.x, c.y], 2) {
+            robust_sign(robust::orient2d(coord(a), coord(b), coord(c)))
+        } else {
+            orient_dyadic(a, b, c)
+        }
+    });
     match sign {
         Ordering::Greater => Orientation::CounterClockwise,
         Ordering::Less => Orientation::Clockwise,
         Ordering::Equal => Orientation::Collinear,
     }
+}
+
+/// The dyadic last stage of [`orient2d`] (outside the domain): the
+/// determinant on the coordinates as exact integers (`dyadic.rs`).
+#[inline(never)]
+fn orient_dyadic(a: Point, b: Point, c: Point) -> Ordering {
+    let [ax, ay, bx, by, cx, cy] = integers([a.x, a.y, b.x, b.y, c.x, c.y]);
+    orient_int(&ax, &ay, &bx, &by, &cx, &cy).sign()
+}
+
+/// `(ax-cx)(by-cy) - (ay-cy)(bx-cx)` in exact integers.
+fn orient_int(ax: &Int, ay: &Int, bx: &Int, by: &Int, cx: &Int, cy: &Int) -> Int {
+    ax.sub(cx)
+        .mul(&by.sub(cy))
+        .sub(&ay.sub(cy).mul(&bx.sub(cx)))
 }
 
 /// The error-free stage of [`orient2d`], given the four differences
@@ -180,8 +204,8 @@ pub fn orient2d_error_free(a: Point, b: Point, c: Point) -> Option<Ordering> {
 /// J. R. Shewchuk, DCG 18(3):305–363, 1997.
 #[inline]
 pub fn in_circle(a: Point, b: Point, c: Point, d: Point) -> CircleSide {
-    let (diffs, det, permanent) = in_circle_eval(a, b, c, d);
-    let sign = match certified_sign(det, permanent, INCIRCLE_ERRBOUND_A) {
+    let (diffs, det, permanent, absolute) = in_circle_eval(a, b, c, d);
+    let sign = match certified_sign(det, permanent, INCIRCLE_ERRBOUND_A, absolute) {
         Some(sign) => sign,
         None => in_circle_exact(a, b, c, d, diffs, det),
     };
@@ -194,9 +218,11 @@ pub fn in_circle(a: Point, b: Point, c: Point, d: Point) -> CircleSide {
 
 /// The `f64` evaluation of the in-circle determinant, exactly as `robust`
 /// (and `predicates.c`) performs it: the six differences
-/// `[adx, bdx, cdx, ady, bdy, cdy]`, `det` and its permanent.
+/// `[adx, bdx, cdx, ady, bdy, cdy]`, `det`, its permanent, and the absolute
+/// term of the bound, `2^-1066 (L + 1)` with `L` the sum of the three lifts
+/// (it covers the underflow errors, `docs/predicates.md`).
 #[inline]
-fn in_circle_eval(a: Point, b: Point, c: Point, d: Point) -> ([f64; 6], f64, f64) {
+fn in_circle_eval(a: Point, b: Point, c: Point, d: Point) -> ([f64; 6], f64, f64, f64) {
     let (adx, bdx, cdx) = (a.x - d.x, b.x - d.x, c.x - d.x);
     let (ady, bdy, cdy) = (a.y - d.y, b.y - d.y, c.y - d.y);
 
@@ -216,7 +242,8 @@ fn in_circle_eval(a: Point, b: Point, c: Point, d: Point) -> ([f64; 6], f64, f64
     let permanent = (bdxcdy.abs() + cdxbdy.abs()) * alift
         + (cdxady.abs() + adxcdy.abs()) * blift
         + (adxbdy.abs() + bdxady.abs()) * clift;
-    ([adx, bdx, cdx, ady, bdy, cdy], det, permanent)
+    let absolute = (alift + blift + clift + 1.0) * UNDERFLOW_4;
+    ([adx, bdx, cdx, ady, bdy, cdy], det, permanent, absolute)
 }
 
 /// The stages after the filter, out of line so that the filtered path stays small.
@@ -231,7 +258,31 @@ fn in_circle_exact(a: Point, b: Point, c: Point, d: Point, diffs: [f64; 6], det:
                 .then(|| in_circle_integer(diffs, proof.leaves()))
                 .flatten()
         })
-        .unwrap_or_else(|| robust_sign(robust::incircle(coord(a), coord(b), coord(c), coord(d))))
+        .unwrap_or_else(|| {
+            if fits([a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y], 4) {
+                robust_sign(robust::incircle(coord(a), coord(b), coord(c), coord(d)))
+            } else {
+                in_circle_dyadic(a, b, c, d)
+            }
+        })
+}
+
+/// The dyadic last stage of [`in_circle`] (outside the domain): the
+/// determinant on the coordinates as exact integers (`dyadic.rs`).
+#[inline(never)]
+fn in_circle_dyadic(a: Point, b: Point, c: Point, d: Point) -> Ordering {
+    let [ax, ay, bx, by, cx, cy, dx, dy] =
+        integers([a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y]);
+    let (adx, ady) = (ax.sub(&dx), ay.sub(&dy));
+    let (bdx, bdy) = (bx.sub(&dx), by.sub(&dy));
+    let (cdx, cdy) = (cx.sub(&dx), cy.sub(&dy));
+    let lift = |x: &Int, y: &Int| x.mul(x).add(&y.mul(y));
+    let minor = |x1: &Int, y1: &Int, x2: &Int, y2: &Int| x1.mul(y2).sub(&x2.mul(y1));
+    lift(&adx, &ady)
+        .mul(&minor(&bdx, &bdy, &cdx, &cdy))
+        .add(&lift(&bdx, &bdy).mul(&minor(&cdx, &cdy, &adx, &ady)))
+        .add(&lift(&cdx, &cdy).mul(&minor(&adx, &ady, &bdx, &bdy)))
+        .sign()
 }
 
 /// The error-free proof for [`in_circle`] on the filter's differences.
@@ -265,8 +316,8 @@ fn in_circle_proof(a: Point, b: Point, c: Point, d: Point, diffs: [f64; 6]) -> P
 /// the in-circle determinant when Shewchuk's bound `(10 + 96ε)ε` certifies
 /// its `f64` evaluation, else `None`.
 pub fn in_circle_filter(a: Point, b: Point, c: Point, d: Point) -> Option<Ordering> {
-    let (_, det, permanent) = in_circle_eval(a, b, c, d);
-    certified_sign(det, permanent, INCIRCLE_ERRBOUND_A)
+    let (_, det, permanent, absolute) = in_circle_eval(a, b, c, d);
+    certified_sign(det, permanent, INCIRCLE_ERRBOUND_A, absolute)
 }
 
 /// Error-free stage of [`in_circle`] alone (see [`crate::stages`]): the exact
@@ -274,7 +325,7 @@ pub fn in_circle_filter(a: Point, b: Point, c: Point, d: Point) -> Option<Orderi
 /// of rounding errors, else `None`. Independent of the filter: it also
 /// answers clear cases that the filter would certify.
 pub fn in_circle_error_free(a: Point, b: Point, c: Point, d: Point) -> Option<Ordering> {
-    let (diffs, det, _) = in_circle_eval(a, b, c, d);
+    let (diffs, det, _, _) = in_circle_eval(a, b, c, d);
     in_circle_proof(a, b, c, d, diffs).sign(det)
 }
 
@@ -283,7 +334,7 @@ pub fn in_circle_error_free(a: Point, b: Point, c: Point, d: Point) -> Option<Or
 /// integer arithmetic when the six coordinate differences are exact and
 /// share a span of at most 62 bits, else `None`.
 pub fn in_circle_integer_stage(a: Point, b: Point, c: Point, d: Point) -> Option<Ordering> {
-    let (diffs, _, _) = in_circle_eval(a, b, c, d);
+    let (diffs, _, _, _) = in_circle_eval(a, b, c, d);
     let proof = in_circle_proof(a, b, c, d, diffs);
     if proof.leaves_exact() {
         in_circle_integer(diffs, proof.leaves())

@@ -14,11 +14,26 @@
 //!
 //! proves that `fl(s)` has the sign of `s`. We use
 //! `C_k = (k + (2k² + 4k) ε) ε`; the test below checks `C_k` against the
-//! exact right-hand side in rationals, for every constant used.
-//! The argument needs no overflow and no underflow (a rounding error relative
-//! to the result): inside [`crate::domain`] every intermediate is an integer
-//! multiple of `2^-1074`, so a tiny result is exact instead, and the
-//! comparison with `fl(C_k · P̂)` survives an underflowing bound (see the doc).
+//! exact right-hand side in rationals, for every constant used, with two
+//! more factors `1/(1 - ε)` for the one addition of the absolute term below
+//! (`C_k (1 - ε)² ≥` the right-hand side).
+//!
+//! # Every finite input
+//! The relative analysis needs no overflow and no underflow. **Overflow**
+//! makes a filter abstain: every node of the permanent's tree is at least
+//! the magnitude of the matching node of `s`'s (rounding is monotone), so an
+//! infinite node of `s` makes `P̂`, hence the bound, infinite (or NaN, from
+//! `∞·0`), and `fl(s) > bound` fails for an infinite or NaN `fl(s)`.
+//! **Underflow** adds an absolute error: a sum or difference that underflows
+//! is exact (Hauser), a product that underflows is off by at most
+//! `η = 2^-1075`, and each such error is then multiplied by the magnitudes
+//! of the factors it meets on its way to the root. Each filter adds to its
+//! bound a term `A` (`UNDERFLOW_*`, formula in each predicate) that covers
+//! the sum of these, with a factor of at least 8 to spare (the roundings of
+//! `A` itself and of `fl(C · P̂)`, which may underflow by `η` too, included);
+//! derivations in `docs/predicates.md`, "Every finite input". For degree-2
+//! forms `A` is a constant; for degrees 4 and 6 it is a constant times a
+//! power of a sum of the squared lengths the filter has computed anyway.
 //!
 //! The final `-` of `s` costs no ε: its rounding keeps the sign, and only
 //! shrinks `|X - Y|` by a factor `1 + ε` (this is why Shewchuk's `orient2d`
@@ -26,10 +41,21 @@
 
 use crate::expansion::EPSILON;
 
-/// `C_k = (k + (2k² + 4k) ε) ε`: the filter constant for rounding depth `k`.
+/// `C_k = (k + (2k² + 6k) ε) ε`: the filter constant for rounding depth `k`
+/// (`2kε²` more than the lemma needs, for the addition of the absolute term).
 const fn bound(k: u32) -> f64 {
-    (k as f64 + (2 * k * k + 4 * k) as f64 * EPSILON) * EPSILON
+    (k as f64 + (2 * k * k + 6 * k) as f64 * EPSILON) * EPSILON
 }
+
+/// `2^-1069 = 64 η`: the absolute term of the degree-2 filters (`orient2d`,
+/// the distance comparisons, the dot product), whose evaluations have at
+/// most four products, each off by at most `η = 2^-1075` when it underflows.
+pub(crate) const UNDERFLOW_2: f64 = 1.6e-322; // 2^-1069 (32 times the least subnormal)
+
+/// `2^-1066 = 512 η`: the unit of the absolute terms of the degree-4 and -6
+/// filters, multiplied by `(L + 1)` or `(S + 1)²` for a sum `L`, `S` of
+/// squared lengths (`docs/predicates.md`).
+pub(crate) const UNDERFLOW_4: f64 = 1.265e-321; // 2^-1066 (256 times the least subnormal)
 
 /// Sign of a sum of two products of coordinate differences,
 /// `(a-o)·(b-o)`: products of two depth-1 leaves, depth 3. `(3 + 30ε)ε`.
@@ -68,7 +94,10 @@ pub(crate) const DISTANCE_SUM_ERRBOUND: f64 = bound(14);
 /// `|detleft| + |detright|` (DCG 18(3), 1997, §4.3; `predicates.c`). Our
 /// own filter in front of the error-free stage; `robust` (the fallback)
 /// runs its own filter again, a few flops on the rare calls that get there.
-pub(crate) const ORIENT_ERRBOUND_A: f64 = (3.0 + 16.0 * EPSILON) * EPSILON;
+///
+/// Here `(3 + 32ε)ε`: Shewchuk's constant times more than `(1 - ε)^-2`, for the
+/// one addition of the absolute term [`UNDERFLOW_2`] to the bound.
+pub(crate) const ORIENT_ERRBOUND_A: f64 = (3.0 + 32.0 * EPSILON) * EPSILON;
 
 /// Shewchuk's `iccerrboundA = (10 + 96ε)ε` for `incircle`, times the
 /// permanent (DCG 18(3), 1997, §4.5; `predicates.c`), the bound `robust`
@@ -76,17 +105,22 @@ pub(crate) const ORIENT_ERRBOUND_A: f64 = (3.0 + 16.0 * EPSILON) * EPSILON;
 ///
 /// Both are Shewchuk's, proven in his paper by a finer analysis than the
 /// rounding-depth lemma above, which would ask for `(3 + 27ε)ε` and
-/// `(10 + 230ε)ε`; so they are not in the depth test below.
-pub(crate) const INCIRCLE_ERRBOUND_A: f64 = (10.0 + 96.0 * EPSILON) * EPSILON;
+/// `(10 + 230ε)ε`; so they are not in the depth test below. Here
+/// `(10 + 128ε)ε`, Shewchuk's times more than `(1 - ε)^-2`, for the addition
+/// of the absolute term (`robust` keeps its own `(10 + 96ε)ε`).
+pub(crate) const INCIRCLE_ERRBOUND_A: f64 = (10.0 + 128.0 * EPSILON) * EPSILON;
 
-/// The filter: the sign of `det` when `|det|` exceeds `errbound · permanent`, else `None`.
+/// The filter: the sign of `det` when `|det|` exceeds
+/// `errbound · permanent + absolute`, else `None` (also for NaN and
+/// infinite values: overflow abstains).
 #[inline]
 pub(crate) fn certified_sign(
     det: f64,
     permanent: f64,
     errbound: f64,
+    absolute: f64,
 ) -> Option<core::cmp::Ordering> {
-    let bound = errbound * permanent;
+    let bound = errbound * permanent + absolute;
     if det > bound {
         Some(core::cmp::Ordering::Greater)
     } else if -det > bound {
@@ -128,8 +162,10 @@ mod tests {
             (6, DISTANCE_SUM_D_ERRBOUND),
             (14, DISTANCE_SUM_ERRBOUND),
         ] {
+            let e = BigRational::new(BigInt::one(), BigInt::one() << 53usize);
+            let slack = (BigRational::one() - &e) * (BigRational::one() - &e);
             assert!(
-                to_rational(c) >= required(k),
+                to_rational(c) * slack >= required(k),
                 "C_{k} = {c:e} is below its required value"
             );
             // And the constant is tight: less than (k + 1)ε.
@@ -138,15 +174,32 @@ mod tests {
         for k in 1..40 {
             assert!(to_rational(bound(k)) >= required(k), "bound({k}) too small");
         }
+        // Shewchuk's two constants, raised for the one extra addition.
+        let e = BigRational::new(BigInt::one(), BigInt::one() << 53usize);
+        let slack = (BigRational::one() - &e) * (BigRational::one() - &e);
+        let shewchuk = |a: i64, b: i64| {
+            (BigRational::from_integer(a.into()) + BigRational::from_integer(b.into()) * &e) * &e
+        };
+        assert!(to_rational(ORIENT_ERRBOUND_A) * &slack >= shewchuk(3, 16));
+        assert!(to_rational(INCIRCLE_ERRBOUND_A) * &slack >= shewchuk(10, 96));
+        assert_eq!(to_rational(UNDERFLOW_2), BigRational::new(BigInt::one(), BigInt::one() << 1069usize));
+        assert_eq!(to_rational(UNDERFLOW_4), BigRational::new(BigInt::one(), BigInt::one() << 1066usize));
     }
 
     #[test]
     fn filter_abstains_on_ties_and_answers_clear_signs() {
         use core::cmp::Ordering::*;
-        assert_eq!(certified_sign(1.0, 1.0, DOT_ERRBOUND), Some(Greater));
-        assert_eq!(certified_sign(-1.0, 1.0, DOT_ERRBOUND), Some(Less));
-        assert_eq!(certified_sign(0.0, 1.0, DOT_ERRBOUND), None);
-        assert_eq!(certified_sign(0.0, 0.0, DOT_ERRBOUND), None);
-        assert_eq!(certified_sign(1e-17, 1.0, DOT_ERRBOUND), None);
+        let a = UNDERFLOW_2;
+        assert_eq!(certified_sign(1.0, 1.0, DOT_ERRBOUND, a), Some(Greater));
+        assert_eq!(certified_sign(-1.0, 1.0, DOT_ERRBOUND, a), Some(Less));
+        assert_eq!(certified_sign(0.0, 1.0, DOT_ERRBOUND, a), None);
+        assert_eq!(certified_sign(0.0, 0.0, DOT_ERRBOUND, a), None);
+        assert_eq!(certified_sign(1e-17, 1.0, DOT_ERRBOUND, a), None);
+        // Underflow: a value at the absolute term is not certified, overflow abstains.
+        assert_eq!(certified_sign(a, 0.0, DOT_ERRBOUND, a), None);
+        assert_eq!(certified_sign(2.0 * a, 0.0, DOT_ERRBOUND, a), Some(Greater));
+        assert_eq!(certified_sign(f64::INFINITY, f64::INFINITY, DOT_ERRBOUND, a), None);
+        assert_eq!(certified_sign(f64::NAN, f64::NAN, DOT_ERRBOUND, a), None);
+        assert_eq!(certified_sign(-f64::INFINITY, f64::NAN, DOT_ERRBOUND, a), None);
     }
 }

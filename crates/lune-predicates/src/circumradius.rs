@@ -1,8 +1,10 @@
 //! `compare_circumradius`: the circumradius of a triangle against a length.
 
 use crate::basic::{orient2d, Orientation};
-use crate::bounds::{certified_sign, CIRCUMRADIUS_ERRBOUND};
-use crate::distance::dist2_exact;
+use crate::bounds::{certified_sign, CIRCUMRADIUS_ERRBOUND, UNDERFLOW_4};
+use crate::distance::{dist2_exact, dist2_int};
+use crate::domain::fits;
+use crate::dyadic::integers;
 use crate::errorfree::{Proof, Span};
 use crate::expansion::Expansion;
 use crate::point::Point;
@@ -16,7 +18,8 @@ pub fn circumradius_filter(a: Point, b: Point, c: Point, p: Point, q: Point) -> 
         let (dx, dy) = (u.x - v.x, u.y - v.y);
         dx * dx + dy * dy
     };
-    let lhs = (sq(a, b) * sq(b, c)) * sq(c, a);
+    let (lab, lbc, lca) = (sq(a, b), sq(b, c), sq(c, a));
+    let lhs = (lab * lbc) * lca;
     let t1 = (a.x - c.x) * (b.y - c.y);
     let t2 = (a.y - c.y) * (b.x - c.x);
     let o = t1 - t2;
@@ -24,7 +27,9 @@ pub fn circumradius_filter(a: Point, b: Point, c: Point, p: Point, q: Point) -> 
     let lpq = sq(p, q);
     let rhs = (4.0 * (o * o)) * lpq;
     let permanent = lhs + (4.0 * (o_perm * o_perm)) * lpq;
-    certified_sign(lhs - rhs, permanent, CIRCUMRADIUS_ERRBOUND)
+    // Underflow: at most 32 (S + 1)² errors of 2^-1075 (`docs/predicates.md`).
+    let s = lab + lbc + lca + lpq + o_perm + 1.0;
+    certified_sign(lhs - rhs, permanent, CIRCUMRADIUS_ERRBOUND, (s * s) * UNDERFLOW_4)
 }
 
 /// Error-free stage of [`circumradius_filter`]'s polynomial (see
@@ -67,8 +72,35 @@ fn circumradius_after_filter(a: Point, b: Point, c: Point, p: Point, q: Point) -
     circumradius_error_free(a, b, c, p, q).unwrap_or_else(|| circumradius_exact(a, b, c, p, q))
 }
 
-/// Exact stage of [`circumradius_filter`]'s polynomial.
+/// Exact stage of [`circumradius_filter`]'s polynomial, for every finite
+/// input: (heap) expansions inside the degree-6 domain, else exact dyadic
+/// integers.
 pub fn circumradius_exact(a: Point, b: Point, c: Point, p: Point, q: Point) -> Ordering {
+    if fits([a.x, a.y, b.x, b.y, c.x, c.y, p.x, p.y, q.x, q.y], 6) {
+        circumradius_expansion(a, b, c, p, q)
+    } else {
+        circumradius_dyadic(a, b, c, p, q)
+    }
+}
+
+/// The dyadic last stage of [`circumradius_exact`] (`dyadic.rs`).
+#[inline(never)]
+fn circumradius_dyadic(a: Point, b: Point, c: Point, p: Point, q: Point) -> Ordering {
+    let [ax, ay, bx, by, cx, cy, px, py, qx, qy] =
+        integers([a.x, a.y, b.x, b.y, c.x, c.y, p.x, p.y, q.x, q.y]);
+    let lhs = dist2_int(&ax, &ay, &bx, &by)
+        .mul(&dist2_int(&bx, &by, &cx, &cy))
+        .mul(&dist2_int(&cx, &cy, &ax, &ay));
+    let o = ax
+        .sub(&cx)
+        .mul(&by.sub(&cy))
+        .sub(&ay.sub(&cy).mul(&bx.sub(&cx)));
+    let rhs = o.mul(&o).shl(2).mul(&dist2_int(&px, &py, &qx, &qy));
+    lhs.sub(&rhs).sign()
+}
+
+/// The expansion stage of [`circumradius_exact`], inside the domain.
+fn circumradius_expansion(a: Point, b: Point, c: Point, p: Point, q: Point) -> Ordering {
     let lhs = dist2_exact(a, b)
         .mul(&dist2_exact(b, c))
         .mul(&dist2_exact(c, a));

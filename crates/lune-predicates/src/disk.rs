@@ -1,8 +1,13 @@
 //! Disk and region tests: `diametral_side` (Gabriel), `lune_side` (RNG),
 //! `beta_lune_side` and `beta_circle_side` (beta-skeletons), and `angle_sign`.
 
-use crate::bounds::{certified_sign, BETA_CIRCLE_ERRBOUND, BETA_LUNE_ERRBOUND, DOT_ERRBOUND};
-use crate::distance::{compare_distance, dist2_exact, dist2_stack};
+use crate::bounds::{
+    certified_sign, BETA_CIRCLE_ERRBOUND, BETA_LUNE_ERRBOUND, DOT_ERRBOUND, UNDERFLOW_2,
+    UNDERFLOW_4,
+};
+use crate::distance::{compare_distance, dist2_exact, dist2_int, dist2_stack};
+use crate::domain::{fits, MAX_BETA};
+use crate::dyadic::{integers, lowest_exponent, Int};
 use crate::errorfree::{Proof, Span};
 use crate::expansion::{Expansion, Stack};
 use crate::integer::quadratic_integer;
@@ -51,7 +56,7 @@ impl DiskSide {
 pub fn dot_filter(o: Point, a: Point, b: Point) -> Option<Ordering> {
     let t1 = (a.x - o.x) * (b.x - o.x);
     let t2 = (a.y - o.y) * (b.y - o.y);
-    certified_sign(t1 + t2, t1.abs() + t2.abs(), DOT_ERRBOUND)
+    certified_sign(t1 + t2, t1.abs() + t2.abs(), DOT_ERRBOUND, UNDERFLOW_2)
 }
 
 /// The four differences of `(a-o)·(b-o)`, the error-free proof of its `f64`
@@ -104,9 +109,42 @@ fn dot_expansion(o: Point, a: Point, b: Point) -> Expansion {
     Expansion::from_stack(&dot_stack(o, a, b))
 }
 
-/// Exact stage of the dot-product sign `sign((a-o)·(b-o))`, on the stack.
+/// Exact stage of the dot-product sign `sign((a-o)·(b-o))`, for every
+/// finite input: on the stack inside the degree-2 domain, else in exact
+/// dyadic integers.
 pub fn dot_exact(o: Point, a: Point, b: Point) -> Ordering {
-    dot_stack(o, a, b).sign()
+    if fits([o.x, o.y, a.x, a.y, b.x, b.y], 2) {
+        dot_stack(o, a, b).sign()
+    } else {
+        dot_dyadic(o, a, b)
+    }
+}
+
+/// `(a - o)·(b - o)` in exact integers.
+fn dot_int(o: [&Int; 2], a: [&Int; 2], b: [&Int; 2]) -> Int {
+    a[0].sub(o[0])
+        .mul(&b[0].sub(o[0]))
+        .add(&a[1].sub(o[1]).mul(&b[1].sub(o[1])))
+}
+
+/// The dyadic last stage of the dot-product sign (`dyadic.rs`).
+#[inline(never)]
+fn dot_dyadic(o: Point, a: Point, b: Point) -> Ordering {
+    let [ox, oy, ax, ay, bx, by] = integers([o.x, o.y, a.x, a.y, b.x, b.y]);
+    dot_int([&ox, &oy], [&ax, &ay], [&bx, &by]).sign()
+}
+
+/// `β` as an exact integer and the exponent of its unit: `β = n · 2^e`.
+fn beta_int(beta: f64) -> (Int, i32) {
+    let e = lowest_exponent(&[beta]);
+    (Int::from_f64(beta, e), e)
+}
+
+/// Whether the beta predicates' expansion stages are exact: the points in
+/// the domain of `degree` and `1 ≤ β ≤ MAX_BETA` (`crate::domain`).
+#[inline]
+fn beta_fits(p: Point, q: Point, r: Point, beta: f64, degree: u32) -> bool {
+    (1.0..=MAX_BETA).contains(&beta) && fits([p.x, p.y, q.x, q.y, r.x, r.y], degree)
 }
 
 #[inline(never)]
@@ -244,8 +282,11 @@ pub fn beta_lune_filter(p: Point, q: Point, r: Point, beta: f64) -> Option<Order
     let t2 = wy * vy;
     let n = wx * wx + wy * wy;
     let det = n - beta * (t1 + t2);
-    let permanent = n + beta.abs() * (t1.abs() + t2.abs());
-    certified_sign(det, permanent, BETA_LUNE_ERRBOUND)
+    let beta_abs = beta.abs();
+    let permanent = n + beta_abs * (t1.abs() + t2.abs());
+    // Underflow: 3 + 2|β| errors of at most 2^-1075 (`docs/predicates.md`).
+    let absolute = (beta_abs + 1.0) * UNDERFLOW_2;
+    certified_sign(det, permanent, BETA_LUNE_ERRBOUND, absolute)
 }
 
 /// Error-free stage of one beta-lune disk (see [`crate::errorfree`]): the
@@ -268,13 +309,38 @@ pub fn beta_lune_error_free(p: Point, q: Point, r: Point, beta: f64) -> Option<O
     pr.sign(det)
 }
 
-/// Exact stage of one beta-lune disk: the sign of `|r-p|² - β (r-p)·(q-p)`,
-/// on the stack (16 + 2·16 = 48 components at most).
+/// Exact stage of one beta-lune disk, for every finite input and `β`: the
+/// sign of `|r-p|² - β (r-p)·(q-p)`, on the stack (16 + 2·16 = 48
+/// components at most) for points in the degree-4 domain and
+/// `1 ≤ β ≤ MAX_BETA`, else in exact dyadic integers.
 pub fn beta_lune_exact(p: Point, q: Point, r: Point, beta: f64) -> Ordering {
-    let w2 = dist2_stack(r, p);
-    let scaled: Stack<32> = dot_stack(p, r, q).scale(beta);
-    let det: Stack<48> = w2.sub(&scaled);
-    det.sign()
+    if beta_fits(p, q, r, beta, 4) {
+        let w2 = dist2_stack(r, p);
+        let scaled: Stack<32> = dot_stack(p, r, q).scale(beta);
+        let det: Stack<48> = w2.sub(&scaled);
+        det.sign()
+    } else {
+        beta_lune_dyadic(p, q, r, beta)
+    }
+}
+
+/// The dyadic last stage of one beta-lune disk (`dyadic.rs`). With the
+/// coordinates in units `2^e₀` and `β = n_β 2^e`, the form is `2^(2e₀)`
+/// times `N - n_β 2^e · D` (`N`, `D` the integer `|r-p|²` and dot product),
+/// whose sign is that of `N - (n_β D)·2^e` for `e ≥ 0` and of
+/// `N·2^-e - n_β D` for `e < 0`.
+#[inline(never)]
+fn beta_lune_dyadic(p: Point, q: Point, r: Point, beta: f64) -> Ordering {
+    let [px, py, qx, qy, rx, ry] = integers([p.x, p.y, q.x, q.y, r.x, r.y]);
+    let n = dist2_int(&rx, &ry, &px, &py);
+    let dot = dot_int([&px, &py], [&rx, &ry], [&qx, &qy]);
+    let (b, e) = beta_int(beta);
+    let scaled = b.mul(&dot);
+    if e >= 0 {
+        n.sub(&scaled.shl(e as u32)).sign()
+    } else {
+        n.shl((-e) as u32).sub(&scaled).sign()
+    }
 }
 
 #[inline(never)]
@@ -349,12 +415,16 @@ pub fn beta_circle_filter(p: Point, q: Point, r: Point, beta: f64) -> Option<Ord
     let t2 = ay * by;
     let d = t1 + t2;
     let d_perm = t1.abs() + t2.abs();
-    let nn = (ax * ax + ay * ay) * (bx * bx + by * by);
+    let (n1, n2) = (ax * ax + ay * ay, bx * bx + by * by);
+    let nn = n1 * n2;
     let a = (beta - 1.0) * (beta + 1.0);
     let b = beta * beta;
     let det = b * (d * d) - a * nn;
-    let permanent = b * (d_perm * d_perm) + a.abs() * nn;
-    certified_sign(det, permanent, BETA_CIRCLE_ERRBOUND)
+    let a_abs = a.abs();
+    let permanent = b * (d_perm * d_perm) + a_abs * nn;
+    // Underflow: at most 8 (W + 1)² errors of 2^-1075, W = β² + |β² - 1| + n1 + n2.
+    let w = b + a_abs + n1 + n2 + 1.0;
+    certified_sign(det, permanent, BETA_CIRCLE_ERRBOUND, (w * w) * UNDERFLOW_4)
 }
 
 /// Error-free stage of [`beta_circle_filter`]'s polynomial (see
@@ -389,8 +459,44 @@ fn beta_circle_after_filter(p: Point, q: Point, r: Point, beta: f64) -> Ordering
     beta_circle_error_free(p, q, r, beta).unwrap_or_else(|| beta_circle_exact(p, q, r, beta))
 }
 
-/// Exact stage of [`beta_circle_filter`]'s polynomial.
+/// Exact stage of [`beta_circle_filter`]'s polynomial, for every finite
+/// input and `β`: (heap) expansions for points in the degree-6 domain and
+/// `1 ≤ β ≤ MAX_BETA`, else exact dyadic integers.
 pub fn beta_circle_exact(p: Point, q: Point, r: Point, beta: f64) -> Ordering {
+    if beta_fits(p, q, r, beta, 6) {
+        beta_circle_expansion(p, q, r, beta)
+    } else {
+        beta_circle_dyadic(p, q, r, beta)
+    }
+}
+
+/// The dyadic last stage of [`beta_circle_exact`] (`dyadic.rs`). With the
+/// coordinates in units `2^e₀` and `β = n_β 2^e`, the polynomial is
+/// `2^(4e₀)` times `β² D² - (β² - 1) N` (`D`, `N` the integer dot product
+/// and product of squared lengths); with `B = n_β²` its sign is that of
+/// `b D² - (b - 1) N`, `b = B·2^(2e)`, for `e ≥ 0`, and of
+/// `B D² - (B - 2^(-2e)) N` (the same times `2^(-2e)`) for `e < 0`.
+#[inline(never)]
+fn beta_circle_dyadic(p: Point, q: Point, r: Point, beta: f64) -> Ordering {
+    let [px, py, qx, qy, rx, ry] = integers([p.x, p.y, q.x, q.y, r.x, r.y]);
+    let d = dot_int([&rx, &ry], [&px, &py], [&qx, &qy]);
+    let nn = dist2_int(&px, &py, &rx, &ry).mul(&dist2_int(&qx, &qy, &rx, &ry));
+    let (n, e) = beta_int(beta);
+    let big_b = n.mul(&n);
+    let one = Int::from_f64(1.0, 0);
+    let (b, a) = if e >= 0 {
+        let b = big_b.shl(2 * e as u32);
+        let a = b.sub(&one);
+        (b, a)
+    } else {
+        let a = big_b.sub(&one.shl((-2 * e) as u32));
+        (big_b, a)
+    };
+    b.mul(&d.mul(&d)).sub(&a.mul(&nn)).sign()
+}
+
+/// The expansion stage of [`beta_circle_exact`], inside the domain.
+fn beta_circle_expansion(p: Point, q: Point, r: Point, beta: f64) -> Ordering {
     let d = dot_expansion(r, p, q);
     let nn = dist2_exact(p, r).mul(&dist2_exact(q, r));
     // β² - 1 exactly: the two-product β·β, minus 1.

@@ -1,6 +1,8 @@
 //! Distance comparisons: `compare_distance`, `compare_lengths`, `compare_distance_to`.
 
-use crate::bounds::{certified_sign, DIST2_ERRBOUND};
+use crate::bounds::{certified_sign, DIST2_ERRBOUND, UNDERFLOW_2};
+use crate::domain::fits;
+use crate::dyadic::{integers, Int};
 use crate::errorfree::Proof;
 use crate::expansion::{Expansion, Stack};
 use crate::integer::quadratic_integer;
@@ -75,14 +77,36 @@ pub fn lengths_filter(a: Point, b: Point, c: Point, d: Point) -> Option<Ordering
     let (x2, y2) = (c.x - d.x, c.y - d.y);
     let l1 = x1 * x1 + y1 * y1;
     let l2 = x2 * x2 + y2 * y2;
-    certified_sign(l1 - l2, l1 + l2, DIST2_ERRBOUND)
+    certified_sign(l1 - l2, l1 + l2, DIST2_ERRBOUND, UNDERFLOW_2)
 }
 
-/// Exact stage of [`compare_lengths`]: the sign of `|a-b|² - |c-d|²` in
-/// expansion arithmetic, on the stack (at most 32 components), no allocation.
+/// Exact stage of [`compare_lengths`], for every finite input: the sign of
+/// `|a-b|² - |c-d|²` in expansion arithmetic on the stack (at most 32
+/// components, no allocation) inside the degree-2 domain, else in exact
+/// dyadic integers.
 pub fn lengths_exact(a: Point, b: Point, c: Point, d: Point) -> Ordering {
-    let diff: Stack<32> = dist2_stack(a, b).sub(&dist2_stack(c, d));
-    diff.sign()
+    if fits([a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y], 2) {
+        let diff: Stack<32> = dist2_stack(a, b).sub(&dist2_stack(c, d));
+        diff.sign()
+    } else {
+        lengths_dyadic(a, b, c, d)
+    }
+}
+
+/// `|u - v|²` in exact integers.
+pub(crate) fn dist2_int(ux: &Int, uy: &Int, vx: &Int, vy: &Int) -> Int {
+    let (dx, dy) = (ux.sub(vx), uy.sub(vy));
+    dx.mul(&dx).add(&dy.mul(&dy))
+}
+
+/// The dyadic last stage of [`compare_lengths`] (`dyadic.rs`).
+#[inline(never)]
+fn lengths_dyadic(a: Point, b: Point, c: Point, d: Point) -> Ordering {
+    let [ax, ay, bx, by, cx, cy, dx, dy] =
+        integers([a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y]);
+    dist2_int(&ax, &ay, &bx, &by)
+        .sub(&dist2_int(&cx, &cy, &dx, &dy))
+        .sign()
 }
 
 /// The stages after the filter, out of line so that the filtered path stays small.
@@ -173,7 +197,7 @@ pub fn distance_to_filter(c: Point, r: f64, x: Point) -> Option<Ordering> {
     let (dx, dy) = (x.x - c.x, x.y - c.y);
     let l = dx * dx + dy * dy;
     let r2 = r * r;
-    certified_sign(l - r2, l + r2, DIST2_ERRBOUND)
+    certified_sign(l - r2, l + r2, DIST2_ERRBOUND, UNDERFLOW_2)
 }
 
 /// Error-free stage of [`compare_distance_to`] (see [`crate::errorfree`]):
@@ -192,10 +216,24 @@ pub fn distance_to_error_free(c: Point, r: f64, x: Point) -> Option<Ordering> {
     p.sign(det)
 }
 
-/// Exact stage of [`compare_distance_to`], on the stack (at most 18 components).
+/// Exact stage of [`compare_distance_to`], for every finite input: on the
+/// stack (at most 18 components) inside the degree-2 domain (`r` counted as
+/// a coordinate), else in exact dyadic integers.
 pub fn distance_to_exact(c: Point, r: f64, x: Point) -> Ordering {
-    let diff: Stack<18> = dist2_stack(x, c).sub(&Stack::<2>::product(r, r));
-    diff.sign()
+    if fits([c.x, c.y, r, x.x, x.y], 2) {
+        let diff: Stack<18> = dist2_stack(x, c).sub(&Stack::<2>::product(r, r));
+        diff.sign()
+    } else {
+        distance_to_dyadic(c, r, x)
+    }
+}
+
+/// The dyadic last stage of [`compare_distance_to`] (`dyadic.rs`; `r` is
+/// in the units of the coordinates, the form is homogeneous of degree 2).
+#[inline(never)]
+fn distance_to_dyadic(c: Point, r: f64, x: Point) -> Ordering {
+    let [cx, cy, r, xx, xy] = integers([c.x, c.y, r, x.x, x.y]);
+    dist2_int(&xx, &xy, &cx, &cy).sub(&r.mul(&r)).sign()
 }
 
 #[inline(never)]

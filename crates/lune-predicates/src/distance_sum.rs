@@ -67,13 +67,13 @@ pub fn distance_sum_filter(
     let bb = cx * cx + cy * cy;
     let dd = (cc - aa) - bb;
     let dd_perm = (cc + aa) + bb;
-    let d_sign = certified_sign(dd, dd_perm, DISTANCE_SUM_D_ERRBOUND);
+    let d_sign = certified_sign(dd, dd_perm, DISTANCE_SUM_D_ERRBOUND, 0.0);
     if d_sign == Some(Ordering::Less) {
         return Some(Ordering::Less);
     }
     let ab4 = 4.0 * (aa * bb);
     let e = dd * dd - ab4;
-    match certified_sign(e, dd_perm * dd_perm + ab4, DISTANCE_SUM_ERRBOUND) {
+    match certified_sign(e, dd_perm * dd_perm + ab4, DISTANCE_SUM_ERRBOUND, 0.0) {
         // D² < 4AB: |D| < 2√(AB), whatever the sign of D.
         Some(Ordering::Less) => Some(Ordering::Less),
         Some(Ordering::Greater) if d_sign == Some(Ordering::Greater) => Some(Ordering::Greater),

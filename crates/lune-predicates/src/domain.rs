@@ -1,5 +1,17 @@
-//! The domain: the inputs for which every predicate is exact, and the exact
-//! power-of-two rescaling that moves a point set into it.
+//! The fast domain: the inputs on which every stage of every predicate,
+//! the expansion stages included, is exact; and the exact power-of-two
+//! rescaling that moves a point set into it.
+//!
+//! Every predicate of this crate is exact for **every finite `f64` input**,
+//! inside this domain or not: the filters are sound on all finite input
+//! (overflow makes them abstain, underflow is covered by an absolute term of
+//! their bound), and in front of each expansion stage (and of `robust`) a
+//! per-call test ([`in_domain`] on the call's own arguments) sends the calls
+//! outside the domain to the *dyadic* last stage instead: the same
+//! polynomial on the arguments as exact integers in units of their common
+//! lowest bit (arbitrary precision; it cannot overflow or underflow). The
+//! domain is where the fast stages apply, which is why the triangulation
+//! rescales a set into it whenever a power of two fits.
 //!
 //! # The criterion
 //! Expansion arithmetic (and the floating-point filters in front of it) is
@@ -38,7 +50,15 @@
 //! Scaling every coordinate by `2^s` multiplies a homogeneous predicate of
 //! degree `d` by `2^(d·s) > 0`, so its sign is unchanged: rescaling is free of
 //! error, and [`Scale::for_points`] finds such an `s` whenever the span
-//! `H - G` fits the degree.
+//! `H - G` fits the degree (and returns the identity otherwise).
+//!
+//! # Outside the domain
+//! A call whose arguments fail the test (a set spanning more binary orders
+//! than the table allows, `1e-200` beside `1e200`, or subnormal and huge
+//! coordinates in one call) still runs the filter, the error-free stage and
+//! the integer stage (sound on every finite input, `docs/predicates.md`);
+//! only the expansion stage is replaced by the dyadic one. Typical inputs
+//! never get there, and pay nothing for it.
 //!
 //! Orientation and in-circle (through `robust`) are covered by the same
 //! argument: Shewchuk's filters and stages also need only "no overflow, no
@@ -67,7 +87,9 @@ pub const fn highest_exponent(degree: u32) -> i32 {
     986 / degree as i32 - 1
 }
 
-/// Why a point set cannot be brought into the exact domain.
+/// Why [`Scale::for_points`] cannot compute a scale: a non-finite
+/// coordinate, or a degree no predicate has. (Every finite point set has a
+/// scale; the predicates are exact on every finite input.)
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum DomainError {
     /// A coordinate is NaN or infinite.
@@ -80,18 +102,6 @@ pub enum DomainError {
         /// The degree asked for.
         degree: u32,
     },
-    /// The coordinates span too many binary orders of magnitude for the
-    /// degree: no power of two moves both ends inside.
-    DynamicRange {
-        /// The degree asked for.
-        degree: u32,
-        /// `G`: every coordinate is a multiple of `2^G`.
-        lowest_bit: i32,
-        /// `H`: every coordinate is below `2^H` in magnitude.
-        magnitude: i32,
-        /// The largest span `H - G` that the degree allows.
-        allowed_span: i32,
-    },
 }
 
 impl fmt::Display for DomainError {
@@ -103,17 +113,6 @@ impl fmt::Display for DomainError {
             DomainError::UnsupportedDegree { degree } => {
                 write!(f, "predicate degree {degree} is not in 1..={MAX_DEGREE}")
             }
-            DomainError::DynamicRange {
-                degree,
-                lowest_bit,
-                magnitude,
-                allowed_span,
-            } => write!(
-                f,
-                "coordinates span 2^{lowest_bit} (finest bit) to 2^{magnitude} (magnitude), \
-                 {} binary orders; exact degree-{degree} predicates allow at most {allowed_span}",
-                magnitude - lowest_bit
-            ),
         }
     }
 }
@@ -185,9 +184,34 @@ fn scale_by(x: f64, k: i32) -> f64 {
     }
 }
 
-/// Whether every predicate of degree at most `degree` is exact on these points as they are.
+/// Whether these points lie in the *fast domain* of the predicates of degree
+/// at most `degree` as they are (`G ≥ lowest_exponent(degree)` and
+/// `H ≤ highest_exponent(degree)`, module docs): there, every stage of every
+/// such predicate is exact, the expansion stages included. Outside it the
+/// predicates are exact too, through their dyadic last stage (module docs,
+/// "Outside the domain"). `false` for a non-finite coordinate or a degree
+/// outside `1..=MAX_DEGREE`.
 pub fn in_domain(points: &[Point], degree: u32) -> bool {
-    matches!(Scale::for_points(points, degree), Ok(s) if s.is_identity())
+    (1..=MAX_DEGREE).contains(&degree)
+        && points.iter().all(|p| p.is_finite())
+        && fits(points.iter().flat_map(|p| [p.x, p.y]), degree)
+}
+
+/// Whether the values (finite, as a predicate's arguments are) lie in the
+/// fast domain of degree `degree`: every non-zero one a multiple of
+/// `2^lowest_exponent(degree)` and below `2^highest_exponent(degree)` in
+/// magnitude. The per-call test in front of every expansion stage (and of
+/// `robust`): a few integer operations per value, on the slow path only.
+#[inline]
+pub(crate) fn fits(values: impl IntoIterator<Item = f64>, degree: u32) -> bool {
+    let (g_min, h_max) = (lowest_exponent(degree), highest_exponent(degree));
+    values.into_iter().all(|x| {
+        if x == 0.0 {
+            return true;
+        }
+        let (lo, hi) = exponents(x);
+        lo >= g_min && hi <= h_max
+    })
 }
 
 /// An exact rescaling by a power of two, `p ↦ 2^exponent · p`.
@@ -205,18 +229,24 @@ impl Scale {
     /// No rescaling.
     pub const IDENTITY: Scale = Scale { exponent: 0 };
 
-    /// The scale that brings `points` inside the domain of degree `degree`:
-    /// the identity when they are inside already, else the power of two that
-    /// brings the largest magnitude just below `2^1`, or as near to that as
-    /// the domain allows (the middle of the domain, where constructions from
-    /// the points, such as circumcentres, have room on both sides).
+    /// The scale that brings `points` inside the fast domain of degree
+    /// `degree`: the identity when they are inside already, else the power
+    /// of two that brings the largest magnitude just below `2^1`, or as near
+    /// to that as the domain allows (the middle of the domain, where
+    /// constructions from the points, such as circumcentres, have room on
+    /// both sides). When the coordinates span more binary orders of
+    /// magnitude than the domain holds (`H - G` above the table's span, e.g.
+    /// `1e-200` beside `1e200`), no power of two brings them all inside and
+    /// the scale is the identity: the predicates are exact on such sets too
+    /// (their dyadic last stage, module docs), and the identity keeps every
+    /// coordinate as given and the bulk of a set with a few far outliers in
+    /// the fast domain (a scale centred between the extremes would push the
+    /// bulk out).
     ///
     /// # Errors
     /// [`DomainError::NotFinite`] for a NaN or infinite coordinate,
-    /// [`DomainError::UnsupportedDegree`] for a degree outside `1..=MAX_DEGREE`,
-    /// [`DomainError::DynamicRange`] when the coordinates span more binary
-    /// orders of magnitude than the degree allows (e.g. `1e150` and `1e-300`
-    /// together).
+    /// [`DomainError::UnsupportedDegree`] for a degree outside `1..=MAX_DEGREE`.
+    /// Every finite point set has a scale.
     ///
     /// # Complexity
     /// One pass over the coordinates, O(n).
@@ -228,6 +258,9 @@ impl Scale {
     /// let s = Scale::for_points(&pts, MAX_DEGREE).unwrap();
     /// assert!(!s.is_identity());
     /// assert_eq!(s.invert(s.apply(pts[0])), pts[0]);
+    /// // Too wide for any power of two: the identity, and still exact predicates.
+    /// let wide = [Point::new(1e-200, 0.0), Point::new(1e200, 0.0)];
+    /// assert!(Scale::for_points(&wide, MAX_DEGREE).unwrap().is_identity());
     /// ```
     pub fn for_points(points: &[Point], degree: u32) -> Result<Scale, DomainError> {
         if degree == 0 || degree > MAX_DEGREE {
@@ -238,12 +271,7 @@ impl Scale {
         };
         let (g_min, h_max) = (lowest_exponent(degree), highest_exponent(degree));
         if h - g > h_max - g_min {
-            return Err(DomainError::DynamicRange {
-                degree,
-                lowest_bit: g,
-                magnitude: h,
-                allowed_span: h_max - g_min,
-            });
+            return Ok(Scale::IDENTITY);
         }
         // The points times 2^k are inside iff k_lo <= k <= k_hi.
         let (k_lo, k_hi) = (g_min - g, h_max - h);
@@ -356,19 +384,40 @@ mod tests {
             Scale::for_points(&[], 7),
             Err(DomainError::UnsupportedDegree { degree: 7 })
         );
-        let wide = [Point::new(1e150, 0.), Point::new(1e-300, 0.)];
-        let e = Scale::for_points(&wide, 6).unwrap_err();
-        assert!(
-            matches!(
-                e,
-                DomainError::DynamicRange {
-                    degree: 6,
-                    allowed_span: 342,
-                    ..
-                }
-            ),
-            "{e}"
-        );
-        assert!(e.to_string().contains("at most 342"));
+    }
+
+    /// Issue 19 item 1: no finite set is refused; a set no power of two fits
+    /// keeps its coordinates (the identity), and `in_domain` says it is
+    /// outside the fast domain.
+    #[test]
+    fn a_span_wider_than_the_domain_keeps_the_identity() {
+        for wide in [
+            [Point::new(1e150, 0.), Point::new(1e-300, 0.)],
+            [Point::new(0., 1.7976931348623157e308), Point::new(1., 0.)],
+            [Point::new(1e-90, 1.), Point::new(1., 0.)],
+            [Point::new(f64::from_bits(1), 0.), Point::new(f64::MAX, 0.)],
+        ] {
+            assert_eq!(Scale::for_points(&wide, 6), Ok(Scale::IDENTITY), "{wide:?}");
+            assert!(!in_domain(&wide, 6), "{wide:?}");
+        }
+        // Too wide for degree 6, inside the degree-2 domain as it is.
+        let pts = [Point::new(2f64.powi(400), 0.), Point::new(1., 0.)];
+        assert!(Scale::for_points(&pts, 6).unwrap().is_identity());
+        assert!(!in_domain(&pts, 6) && in_domain(&pts, 2));
+        // Too wide for degree 6, rescaled for degree 2.
+        let pts = [Point::new(2f64.powi(600), 0.), Point::new(1., 0.)];
+        assert!(Scale::for_points(&pts, 6).unwrap().is_identity());
+        assert!(!Scale::for_points(&pts, 2).unwrap().is_identity());
+    }
+
+    #[test]
+    fn fits_matches_the_table() {
+        assert!(fits([0.0, -0.0, 1.0, 2f64.powi(162), 2f64.powi(-179)], 6));
+        assert!(!fits([2f64.powi(163)], 6));
+        assert!(!fits([2f64.powi(-180)], 6));
+        assert!(fits([2f64.powi(-180)], 4));
+        assert!(!fits([f64::from_bits(1)], 2));
+        assert!(!in_domain(&[Point::new(f64::NAN, 0.)], 2));
+        assert!(!in_domain(&[], 0));
     }
 }

@@ -56,6 +56,15 @@ pub(crate) fn lowest_exponent(values: &[f64]) -> i32 {
         .unwrap_or(0)
 }
 
+/// The values as exact integers in units of their common lowest exponent
+/// (see [`lowest_exponent`]): `out[i] = values[i] / 2^e₀`. A homogeneous
+/// polynomial of degree `d` in the values has the sign of the same
+/// polynomial in these integers (it is multiplied by `2^(-d·e₀) > 0`).
+pub(crate) fn integers<const N: usize>(values: [f64; N]) -> [Int; N] {
+    let e0 = lowest_exponent(&values);
+    values.map(|x| Int::from_f64(x, e0))
+}
+
 impl Int {
     /// Zero.
     pub(crate) fn zero() -> Int {

@@ -14,15 +14,32 @@ fn pow2(e: i32) -> f64 {
     }
 }
 
+/// The span `H - G` of the non-zero coordinates exceeds the degree-6 domain's 342.
+fn too_wide(pts: &[Point]) -> bool {
+    let e: Vec<(i32, i32)> = pts
+        .iter()
+        .flat_map(|p| [p.x, p.y])
+        .filter(|&x| x != 0.0)
+        .map(lune_predicates::domain::exponents)
+        .collect();
+    let g = e.iter().map(|x| x.0).min().unwrap_or(0);
+    let h = e.iter().map(|x| x.1).max().unwrap_or(0);
+    h - g > 342
+}
+
 fn arr(p: Point) -> [f64; 2] {
     [p.x, p.y]
 }
 
 /// Every derived predicate on the first points of `pts`, scaled, against the oracle on the originals.
+///
+/// The scaled points must lie inside the domain unless the set spans more
+/// binary orders than any power of two fits (then the scale is the identity,
+/// and the predicates are exact on the points as they are).
 fn check_scaled(pts: &[Point], scale: Scale) -> Result<(), TestCaseError> {
     let s: Vec<Point> = pts.iter().map(|&p| scale.apply(p)).collect();
     prop_assert!(
-        in_domain(&s, MAX_DEGREE),
+        in_domain(&s, MAX_DEGREE) || (scale.is_identity() && too_wide(pts)),
         "scaled points must be inside the domain"
     );
     for (&p, &q) in pts.iter().zip(&s) {
@@ -120,12 +137,11 @@ fn subnormal_coordinates_are_rescaled() {
     run(&pts);
 }
 
-/// Outside the domain the arithmetic underflows: the squares of subnormal
-/// values are 0, so the unscaled comparison says `Equal`; this is why
-/// callers check the domain once (the triangulation does) and rescale.
-/// (`compare_distance` on the same points happens to be right: its integer
-/// stage, which checks its own range, answers. `compare_distance_to`'s
-/// expansions underflow.)
+/// Outside the domain the floating-point arithmetic underflows: the squares
+/// of subnormal values are 0, so the expansions would say `Equal` (they did
+/// before issue 19 item 1). The filter's absolute term refuses to certify,
+/// and the per-call domain test sends the call to the dyadic stage, which
+/// answers right without rescaling; rescaled, the fast stages answer.
 #[test]
 fn subnormal_squares_underflow_outside_the_domain() {
     let u = f64::from_bits(1);
@@ -135,9 +151,14 @@ fn subnormal_squares_underflow_outside_the_domain() {
         Ordering::Greater
     );
     assert_eq!(
+        lp::stages::distance_to_filter(c, r, x),
+        None,
+        "an underflowing filter must abstain"
+    );
+    assert_eq!(
         lp::compare_distance_to(c, r, x),
-        Ordering::Equal,
-        "unscaled subnormals underflow"
+        Ordering::Greater,
+        "unscaled subnormals: the dyadic stage"
     );
     let s = Scale::for_points(&[c, x, p(r, 0.)], 2).unwrap();
     assert_eq!(
@@ -182,29 +203,27 @@ fn circumradius_overflows_outside_the_domain_but_not_after_rescaling() {
     assert_eq!(lp::compare_circumradius(a, b, c, o, q), want);
 }
 
+/// Issue 19 item 1: a span no power of two fits is no error: the scale is
+/// the identity and every predicate is exact on the points as they are.
 #[test]
-fn mixed_spans_are_rejected_with_numbers() {
-    let pts = [p(1e150, 0.), p(1e-300, 1.)];
+fn mixed_spans_keep_the_identity_and_stay_exact() -> Result<(), TestCaseError> {
+    let pts = [
+        p(1e150, 0.),
+        p(1e-300, 1.),
+        p(-1e200, 1e-200),
+        p(3.0, f64::MIN_POSITIVE),
+        p(f64::MAX, -f64::from_bits(1)),
+    ];
     for d in [2, 4, 6] {
-        match Scale::for_points(&pts, d) {
-            Err(DomainError::DynamicRange {
-                degree,
-                lowest_bit,
-                magnitude,
-                allowed_span,
-            }) => {
-                assert_eq!(degree, d);
-                assert!(magnitude - lowest_bit > allowed_span);
-                assert_eq!(magnitude, 499);
-            }
-            other => panic!("degree {d}: expected a DynamicRange error, got {other:?}"),
-        }
+        assert_eq!(Scale::for_points(&pts, d), Ok(Scale::IDENTITY), "degree {d}");
     }
-    // 1.0 with 0.1 (lowest bit 2^-56) and 1e100: fine for degree 2, too wide for degree 6.
+    check_scaled(&pts, Scale::IDENTITY)?;
+    // 1.0 with 0.1 (lowest bit 2^-56) and 1e100: rescaled for degree 2, identity for degree 6.
     let pts = [p(0.1, 1.0), p(1e100, 0.)];
-    assert!(Scale::for_points(&pts, 2).is_ok());
-    let e = Scale::for_points(&pts, 6).unwrap_err();
-    assert!(e.to_string().contains("degree-6"), "{e}");
+    assert!(in_domain(&pts, 2) || !Scale::for_points(&pts, 2).unwrap().is_identity());
+    assert!(Scale::for_points(&pts, 6).unwrap().is_identity());
+    assert!(!in_domain(&pts, 6));
+    Ok(())
 }
 
 #[test]
@@ -256,9 +275,10 @@ fn beta_predicates_inside_the_degree_six_domain() {
 }
 
 proptest! {
-    /// Random point sets with exponents anywhere in the f64 range but a span
-    /// that fits degree 6: the scale exists, and every predicate on the
-    /// scaled set answers the exact question about the original set.
+    /// Random point sets with exponents anywhere in the f64 range: the scale
+    /// exists (the identity for a span that fits no power of two), and every
+    /// predicate on the scaled set answers the exact question about the
+    /// original set.
     #[test]
     fn rescaled_predicates_match_the_oracle_everywhere(
         base in -1074i32..=800,
@@ -274,9 +294,6 @@ proptest! {
         prop_assume!(pts.iter().all(|q| q.is_finite()));
         match Scale::for_points(&pts, MAX_DEGREE) {
             Ok(scale) => check_scaled(&pts, scale)?,
-            Err(DomainError::DynamicRange { magnitude, lowest_bit, allowed_span, .. }) => {
-                prop_assert!(magnitude - lowest_bit > allowed_span)
-            }
             Err(e) => prop_assert!(false, "unexpected error {e}"),
         }
     }

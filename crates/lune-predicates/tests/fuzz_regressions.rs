@@ -3,8 +3,9 @@
 //! Paste the `Debug` of a failing `PredicateCase` (printed by the target and
 //! by `cargo fuzz fmt predicates <artifact>`) below; it calls
 //! [`check_predicate`], the target's property in short: the predicate on the
-//! points rescaled by `domain::Scale::for_points` equals the exact-rational
-//! oracle on the original points, or the set is reported out of the domain.
+//! points rescaled by `domain::Scale::for_points` (the identity for a set
+//! that no power of two fits) equals the exact-rational oracle on the
+//! original points.
 //! The first tests are seeds of the fuzz corpus, kept as examples.
 
 use core::cmp::Ordering;
@@ -30,9 +31,7 @@ fn check_predicate(name: &str, v: &[[f64; 2]], beta: f64, radius: f64) {
     if name == "compare_distance_to" {
         dom.push(Point::new(radius, 0.0));
     }
-    let Ok(s) = Scale::for_points(&dom, degree) else {
-        return; // reported out of the domain
-    };
+    let s = Scale::for_points(&dom, degree).expect("every finite set has a scale");
     let p: Vec<Point> = v.iter().map(|&q| s.apply(Point::from(q))).collect();
     let r = s.apply_value(radius);
     let got = match name {
@@ -107,15 +106,17 @@ fn seed_in_circle_far_translated_lattice_circle() {
     );
 }
 
-/// Coordinates `2^-1074` and `2^900` together: too wide for degree 2, reported, never evaluated.
+/// Coordinates `2^-1074` and `2^900` together: too wide for any power of two
+/// at degree 2, so the scale is the identity, and the predicate is exact
+/// there too (issue 19 item 1; this seed used to be reported, never evaluated).
 #[test]
-fn seed_out_of_domain_spread_is_reported() {
+fn seed_out_of_domain_spread_is_evaluated_exactly() {
     let pts = [
         Point::new(f64::from_bits(1), 0.0),
         Point::new(0.0, 2f64.powi(900)),
         Point::new(1.0, 1.0),
     ];
-    assert!(Scale::for_points(&pts, 2).is_err());
+    assert_eq!(Scale::for_points(&pts, 2), Ok(Scale::IDENTITY));
     check_predicate(
         "orient2d",
         &[[f64::from_bits(1), 0.0], [0.0, 2f64.powi(900)], [1.0, 1.0]],
