@@ -380,6 +380,29 @@ fn issue19_item1_the_reported_sets() {
     }
 }
 
+/// The filter's absolute term, needed: with `c = (2^-57, 0)`,
+/// `a = (0.1, 2^-1018)`, `b = (2^-56, 5·2^-1074)`, the difference
+/// `a.x - c.x` rounds up to `0.1` (a tie, to even), so `t1 = fl(0.1 · 5·2^-1074)`
+/// rounds up to `2^-1074` although the exact `t1` is below `2^-1075`, while
+/// `t2 = 2^-1018 · 2^-57 = 2^-1075` exactly rounds (to even) to 0. The
+/// computed determinant is `+2^-1074`, far above the relative bound
+/// `(3 + 32ε)ε · 2^-1074` (which rounds to 0); the exact one is negative.
+/// Without the absolute term `2^-1069` the filter certified the wrong sign.
+#[test]
+fn issue19_item1_an_underflowing_product_defeats_a_relative_bound() {
+    let (a, b, c) = (
+        [0.1, 2f64.powi(-1018)],
+        [2f64.powi(-56), 5.0 * f64::from_bits(1)],
+        [2f64.powi(-57), 0.0],
+    );
+    assert_eq!(oracle::orient2d(a, b, c), Ordering::Less);
+    let (dx, dy) = (a[0] - c[0], b[1] - c[1]);
+    assert_eq!((dx, dx * dy), (0.1, f64::from_bits(1)));
+    assert_eq!((a[1] - c[1]) * (b[0] - c[0]), 0.0);
+    assert_eq!(lp::orient2d(pt(a), pt(b), pt(c)), Orientation::Clockwise);
+    assert_eq!(lp::orient2d(pt(b), pt(a), pt(c)), Orientation::CounterClockwise);
+}
+
 /// Underflow in the filters: every product of these differences is below
 /// the least subnormal or rounds to a few multiples of it, so a filter
 /// without its absolute term would certify the rounded sign.
