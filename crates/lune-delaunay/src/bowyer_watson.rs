@@ -575,8 +575,9 @@ impl Triangulation {
     ///
     /// # Errors
     /// [`TriangulationError::NonFinite`] for a NaN or infinite coordinate,
-    /// [`TriangulationError::OutOfDomain`] if the point, scaled, leaves the
-    /// exact domain (nothing is changed).
+    /// [`TriangulationError::OutOfDomain`] if the point cannot be scaled
+    /// exactly into the internal units (only for a rescaled triangulation;
+    /// nothing is changed).
     pub fn insert(&mut self, p: Point) -> Result<VertexId, TriangulationError> {
         let q = prepare_point(self.points.len(), p, self.scale)?;
         insert(self, q)

@@ -11,6 +11,16 @@
 //! Every value is in the triangulation's internal units (see
 //! [`Triangulation::points`]); [`Triangulation::scale`] maps coordinates and
 //! lengths back to the input's.
+//!
+//! # Range
+//! For input inside the predicates' fast domain (after the triangulation's
+//! rescaling: all but extreme data) these values are finite. For a set that
+//! spans more binary orders of magnitude than any power of two fits (kept at
+//! the identity scale, `prepare`), products of coordinates can overflow: a
+//! circumcentre or circumradius may be `±∞` or NaN, and a tiny triangle's
+//! may lose all precision to underflow. The triangulation itself is exact
+//! whatever these values are; consumers that use them must check
+//! `is_finite()`.
 
 use crate::triangulation::{FaceId, Triangulation};
 use lune_predicates::{lexicographic, Point};

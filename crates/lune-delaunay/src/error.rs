@@ -11,23 +11,25 @@ pub enum TriangulationError {
     },
     /// The point at input index `index`, inserted into an existing
     /// triangulation ([`Triangulation::insert`](crate::Triangulation::insert)),
-    /// does not fit its [`InputScale`](crate::InputScale): once scaled, it
-    /// would lie outside the exact domain of `lune_predicates::domain` for
-    /// [`MAX_DEGREE`](lune_predicates::domain::MAX_DEGREE) (degree 6, so that
-    /// every lune predicate, not only the triangulation's degree-4 in-circle,
-    /// is exact on the triangulation's points): a coordinate of magnitude
-    /// `2^163` or more, or one with a set bit below `2^-179`, in internal
-    /// units. A whole point set given to [`triangulate`](crate::triangulate)
-    /// is rescaled instead.
+    /// cannot be carried exactly into its internal units: the triangulation
+    /// was rescaled by `2^k ≠ 1` ([`InputScale`](crate::InputScale)) and the
+    /// point times `2^k` would underflow (lose low bits) or overflow. Never
+    /// raised at the identity scale, the scale of every set that lies in the
+    /// predicates' fast domain or spans more than any power of two fits; the
+    /// predicates are exact wherever the scaled point lies. A whole point set
+    /// given to [`triangulate`](crate::triangulate) is never refused.
     OutOfDomain {
         /// Input index of the first such point.
         index: usize,
     },
-    /// The coordinates span more binary orders of magnitude than the exact
-    /// domain holds, so no power-of-two rescaling brings them all inside:
-    /// every coordinate is a multiple of `2^lowest_bit` and below
-    /// `2^magnitude` in magnitude, and `magnitude - lowest_bit` exceeds
-    /// `allowed_span` (342 for degree 6). E.g. `1e-200` and `1e200` together.
+    /// **Never returned** since issue 19 item 1: the predicates are exact
+    /// for every finite `f64`, so a set whose coordinates span more binary
+    /// orders of magnitude than any power-of-two rescaling fits (`1e-200`
+    /// beside `1e200`) is triangulated as it is. The variant stays only so
+    /// that code which names it keeps compiling (the enum is
+    /// `#[non_exhaustive]`); it will be removed. Its fields described the
+    /// span: every coordinate a multiple of `2^lowest_bit` and below
+    /// `2^magnitude`, with `magnitude - lowest_bit` above `allowed_span`.
     DynamicRange {
         /// `G`: the smallest exponent of a lowest set bit over the coordinates.
         lowest_bit: i32,
@@ -58,8 +60,8 @@ impl core::fmt::Display for TriangulationError {
             }
             TriangulationError::OutOfDomain { index } => write!(
                 f,
-                "point {index} has a coordinate outside the exact domain at the triangulation's \
-                 scale (|x| < 2^163, no set bit below 2^-179)"
+                "point {index} cannot be represented exactly at the triangulation's scale \
+                 (its coordinates times the scale's power of two underflow or overflow)"
             ),
             TriangulationError::DynamicRange {
                 lowest_bit,

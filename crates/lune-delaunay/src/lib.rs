@@ -3,7 +3,7 @@
 //! ```text
 //!   triangulate(points, Algorithm)
 //!        │
-//!     prepare          validate once (count, finite, in domain);
+//!     prepare          validate once (count, finite), rescale into the domain;
 //!        │             sort, merge exact duplicates
 //!        ├── divide_conquer   Guibas–Stolfi divide and conquer
 //!        └── bowyer_watson    incremental insertion (hilbert: its order)
@@ -25,13 +25,18 @@
 //! the same one for every input (see `docs/delaunay.md`).
 //!
 //! # Coordinates
-//! [`triangulate`] accepts every finite point set whose coordinates span at
-//! most 342 binary orders of magnitude: when the set lies outside the
-//! domain of the exact degree-6 predicates it is multiplied by a power of
-//! two (exact, and no predicate's sign changes) and the triangulation keeps
-//! the scaled points; [`Triangulation::scale`] maps them back. For input
-//! inside the domain (all but extreme data) the scale is the identity and
-//! [`Triangulation::points`] is the input.
+//! [`triangulate`] accepts every finite point set, whatever the span of its
+//! coordinates (`1e-200` beside `1e200`, subnormals beside `f64::MAX`): the
+//! predicates are exact for every finite `f64`. When the set lies outside
+//! the fast domain of the degree-6 predicates and a power of two brings it
+//! inside, it is multiplied by that power (exact, and no predicate's sign
+//! changes) and the triangulation keeps the scaled points;
+//! [`Triangulation::scale`] maps them back. For input inside the domain
+//! (all but extreme data), and for sets too wide for any power of two, the
+//! scale is the identity and [`Triangulation::points`] is the input. The
+//! constructions of `construct` (circumcentres, Voronoi vertices) are
+//! inexact; for such wide sets they can overflow to infinity (they decide
+//! nothing in the triangulation).
 //!
 //! # Vertices
 //! A [`VertexId`] is the **input index** of the first occurrence of a point;
@@ -105,10 +110,11 @@ pub enum Algorithm {
 /// The [`Triangulation`], whose vertex ids are input indices and whose
 /// [`Triangulation::points`] are the input times [`Triangulation::scale`]
 /// (the input itself when it lies in the domain); or
-/// [`TriangulationError::NonFinite`] naming the first bad point,
-/// [`TriangulationError::DynamicRange`] when no power of two fits (the
-/// coordinates span more than 342 binary orders of magnitude), or
-/// [`TriangulationError::TooManyPoints`].
+/// [`TriangulationError::NonFinite`] naming the first bad point, or
+/// [`TriangulationError::TooManyPoints`]. Every set of finite points is
+/// triangulated, whatever the span of its coordinates (a set that no power
+/// of two brings inside the domain keeps the identity scale; the predicates
+/// are exact on every finite input).
 ///
 /// # Complexity
 /// Divide and conquer: O(n log n) time worst case, O(n) memory.

@@ -7,7 +7,8 @@
 //!   prepare           count <= MAX_POINTS; every coordinate finite;
 //!                     InputScale::for_points: the power of two 2^k that
 //!                     brings the set inside the degree-MAX_DEGREE domain
-//!                     (k = 0 when it is inside already); the scaled copy
+//!                     (k = 0 when it is inside already, or when no power
+//!                     of two fits); the scaled copy
 //!   sort_and_dedup    integer keys, radix or comparison sort, duplicate
 //!                     runs merged into their first occurrence (rep)
 //! ```
@@ -23,9 +24,19 @@
 //! is exact as long as the result is a normal `f64`, which the domain
 //! guarantees. The scaled points are the input points, exactly, in other
 //! units ([`InputScale::to_input`] gives them back bit for bit).
+//!
+//! # Every finite input
+//! The predicates are exact for every finite `f64` (issue 19 item 1): the
+//! scale only keeps them on their fast stages. A set that spans more binary
+//! orders of magnitude than the domain holds (`1e-200` beside `1e200`, or
+//! `f64::MAX` beside `1`) keeps the identity and is triangulated as it is;
+//! the calls whose own arguments leave the domain take the predicates'
+//! dyadic last stage. Nothing finite is refused. Constructions (circumcentres,
+//! Voronoi vertices) of such sets may overflow to infinity: they are
+//! inexact by contract and decide nothing here.
 
 use crate::error::TriangulationError;
-use lune_predicates::domain::{in_domain, DomainError, Scale, MAX_DEGREE};
+use lune_predicates::domain::{DomainError, Scale, MAX_DEGREE};
 use lune_predicates::Point;
 use std::borrow::Cow;
 
@@ -37,13 +48,17 @@ pub const MAX_POINTS: usize = (u32::MAX / 16) as usize;
 /// [`Triangulation`](crate::Triangulation)'s internal ones:
 /// `internal = input · 2^k`.
 ///
-/// `k = 0` (the identity) whenever the input lies inside the domain of the
-/// degree-[`MAX_DEGREE`] predicates already (every coordinate of magnitude
-/// below `2^163`, no set bit below `2^-179`; `lune_predicates::domain`),
-/// which covers all but extreme data. Otherwise `k` brings the largest
-/// magnitude just below `2^1`, or as near as the domain's two bounds allow
-/// (the middle of the domain, where constructions from the points, such as
-/// circumcentres, have room on both sides).
+/// `k = 0` (the identity) whenever the input lies inside the fast domain of
+/// the degree-[`MAX_DEGREE`] predicates already (every coordinate of
+/// magnitude below `2^163`, no set bit below `2^-179`;
+/// `lune_predicates::domain`), which covers all but extreme data. Otherwise
+/// `k` brings the largest magnitude just below `2^1`, or as near as the
+/// domain's two bounds allow (the middle of the domain, where constructions
+/// from the points, such as circumcentres, have room on both sides). When no
+/// power of two brings the whole set inside (a span of more than 342 binary
+/// orders), `k = 0` again: the predicates are exact on every finite input,
+/// and the identity keeps the bulk of a set with far outliers on the fast
+/// stages.
 ///
 /// Both directions are exact for the input's coordinates and for lengths
 /// measured in the input's units (a product by a power of two whose result
@@ -78,10 +93,7 @@ impl InputScale {
     ///
     /// # Errors
     /// [`TriangulationError::NonFinite`] naming the first point with a NaN or
-    /// infinite coordinate; [`TriangulationError::DynamicRange`] when the
-    /// coordinates span more binary orders of magnitude than the domain
-    /// holds (342: e.g. `1e-200` and `1e200` together), so that no power of
-    /// two fits.
+    /// infinite coordinate. Every finite point set has a scale.
     ///
     /// # Complexity
     /// One pass over the coordinates, O(n).
@@ -91,19 +103,9 @@ impl InputScale {
                 exponent: s.exponent(),
             }),
             Err(DomainError::NotFinite { index }) => Err(TriangulationError::NonFinite { index }),
-            Err(DomainError::DynamicRange {
-                lowest_bit,
-                magnitude,
-                allowed_span,
-                ..
-            }) => Err(TriangulationError::DynamicRange {
-                lowest_bit,
-                magnitude,
-                allowed_span,
-            }),
-            Err(e @ DomainError::UnsupportedDegree { .. }) => {
-                unreachable!("MAX_DEGREE is a supported degree: {e}")
-            }
+            // MAX_DEGREE is a supported degree, so this arm is never taken;
+            // the identity would be a correct answer anyway.
+            Err(DomainError::UnsupportedDegree { .. }) => Ok(InputScale::IDENTITY),
         }
     }
 
@@ -170,8 +172,9 @@ pub(crate) fn prepare(points: &[Point]) -> Result<Prepared<'_>, TriangulationErr
 }
 
 /// Check one point given in the input's units for a triangulation of scale
-/// `scale`, and return it in internal units: finite, then inside the domain
-/// once scaled (with the scaling exact).
+/// `scale`, and return it in internal units: finite, then exactly
+/// representable once scaled (always so at the identity scale; the
+/// predicates are exact wherever the scaled point lies).
 pub(crate) fn prepare_point(
     index: usize,
     p: Point,
@@ -181,8 +184,7 @@ pub(crate) fn prepare_point(
         return Err(TriangulationError::NonFinite { index });
     }
     let q = scale.point_to_internal(p);
-    let exact = scale.point_to_input(q) == p;
-    if !exact || !in_domain(&[q], MAX_DEGREE) {
+    if !q.is_finite() || scale.point_to_input(q) != p {
         return Err(TriangulationError::OutOfDomain { index });
     }
     Ok(q)
@@ -351,7 +353,10 @@ mod tests {
     fn check_rescaling(pts: &[Point]) -> Result<i32, TriangulationError> {
         let s = InputScale::for_points(pts)?;
         let scaled = prepare(pts)?.points.into_owned();
-        assert!(in_domain(&scaled, MAX_DEGREE), "{scaled:?} ({s:?})");
+        assert!(
+            lune_predicates::domain::in_domain(&scaled, MAX_DEGREE),
+            "{scaled:?} ({s:?})"
+        );
         for (p, q) in pts.iter().zip(&scaled) {
             let back = s.point_to_input(*q);
             assert_eq!(
@@ -449,29 +454,33 @@ mod tests {
         Ok(())
     }
 
+    /// Issue 19 item 1: a spread no power of two fits is no error; the
+    /// scale is the identity and the points are used as given.
     #[test]
-    fn too_wide_a_spread_is_an_error() {
-        let pts = [Point::new(1e-200, 0.0), Point::new(1e200, 0.0)];
-        let e = InputScale::for_points(&pts).expect_err("spread of 2^1300");
-        assert!(
-            matches!(
-                e,
-                TriangulationError::DynamicRange {
-                    allowed_span: 342,
-                    ..
-                }
-            ),
-            "{e:?}"
-        );
-        assert!(e.to_string().contains("binary orders of magnitude"), "{e}");
+    fn too_wide_a_spread_keeps_the_identity() -> Result<(), TriangulationError> {
+        for pts in [
+            [Point::new(1e-200, 0.0), Point::new(1e200, 0.0)],
+            [Point::new(1e-90, 1.0), Point::new(1.0, 0.0)],
+            [Point::new(f64::MAX, 0.0), Point::new(0.0, 1.0)],
+            [Point::new(f64::from_bits(1), -f64::MAX), Point::new(-0.0, 1.0)],
+        ] {
+            assert_eq!(scale_of(&pts)?, 0, "{pts:?}");
+            assert!(matches!(prepare(&pts)?.points, Cow::Borrowed(_)));
+        }
+        Ok(())
     }
 
+    /// Inserting into a rescaled triangulation: any point whose scaled copy
+    /// is exact is accepted (the predicates are exact wherever it lies);
+    /// only one that the scale cannot carry exactly is refused.
     #[test]
-    fn a_point_that_does_not_fit_the_scale_is_out_of_domain() {
+    fn a_point_that_does_not_scale_exactly_is_out_of_domain() {
         let s =
             InputScale::for_points(&[Point::new(2f64.powi(600), 2f64.powi(590))]).expect("fits");
+        assert!(s.exponent() < 0);
+        // 2^-1074 · 2^k underflows: not representable in internal units.
         assert_eq!(
-            prepare_point(7, Point::new(1e-300, 0.0), s),
+            prepare_point(7, Point::new(f64::from_bits(1), 0.0), s),
             Err(TriangulationError::OutOfDomain { index: 7 })
         );
         assert_eq!(
@@ -480,6 +489,12 @@ mod tests {
         );
         let p = Point::new(2f64.powi(500), 3.0 * 2f64.powi(450));
         assert_eq!(prepare_point(7, p, s).map(|q| s.point_to_input(q)), Ok(p));
+        // Far outside the fast domain once scaled, yet exact: accepted.
+        let p = Point::new(2f64.powi(-400), 2f64.powi(1000));
+        assert_eq!(prepare_point(7, p, s).map(|q| s.point_to_input(q)), Ok(p));
+        // At the identity every finite point is accepted.
+        let p = Point::new(f64::from_bits(1), f64::MAX);
+        assert_eq!(prepare_point(3, p, InputScale::IDENTITY), Ok(p));
     }
 
     /// The integer keys order finite floats as `<` does, with -0 == 0, and invert.

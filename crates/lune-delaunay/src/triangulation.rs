@@ -188,8 +188,9 @@ impl Triangulation {
     /// `2^k` is [`Self::scale`].
     ///
     /// They ARE the input points, bit for bit, whenever the input lies
-    /// inside the exact domain (`|x| < 2^163`, no set bit below `2^-179`:
-    /// all but extreme data), since `k = 0` then. Otherwise map them back
+    /// inside the fast domain (`|x| < 2^163`, no set bit below `2^-179`:
+    /// all but extreme data) or spans more than any power of two fits,
+    /// since `k = 0` then. Otherwise map them back
     /// with [`InputScale::point_to_input`] (exact); [`Self::point`] and
     /// every construction read from the triangulation (the Voronoi vertices,
     /// `lune_delaunay::construct`) are in internal units too.
@@ -200,7 +201,8 @@ impl Triangulation {
 
     /// The exact power-of-two rescaling from the input's units to the
     /// internal units of [`Self::points`] (the identity unless the input
-    /// lies outside the exact domain; see [`InputScale`]).
+    /// lies outside the predicates' fast domain and a power of two brings
+    /// it inside; see [`InputScale`]).
     #[inline]
     pub fn scale(&self) -> InputScale {
         self.scale

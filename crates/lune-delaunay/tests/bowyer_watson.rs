@@ -327,13 +327,25 @@ fn insert_bad_point_is_a_typed_error_and_changes_nothing() -> TestResult {
         t.insert(Point::new(f64::NAN, 0.)),
         Err(TriangulationError::NonFinite { index: 3 })
     );
-    assert_eq!(
-        t.insert(Point::new(0., 1e300)),
-        Err(TriangulationError::OutOfDomain { index: 3 })
-    );
     assert_eq!(canon(&t), before);
     assert_eq!(t.points().len(), 3);
     t.check()?;
+    // Issue 19 item 1: at the identity scale every finite point is accepted,
+    // far outside the fast domain or not (it used to be OutOfDomain).
+    assert_eq!(t.insert(Point::new(0., 1e300)), Ok(VertexId::from_index(3)));
+    assert_eq!(t.insert(Point::new(1e-300, f64::from_bits(1))), Ok(VertexId::from_index(4)));
+    t.check()?;
+    assert_eq!(canon(&t), canon(&bw(&pts(&[(0., 0.), (1., 0.), (0., 1.), (0., 1e300), (1e-300, 5e-324)]))));
+    // A rescaled triangulation refuses a point its scale cannot carry exactly.
+    let f = 2f64.powi(700);
+    let mut big = bw(&pts(&[(0., 0.), (f, 0.), (0., f)]));
+    assert!(!big.scale().is_identity());
+    let before = canon(&big);
+    assert_eq!(
+        big.insert(Point::new(f64::from_bits(1), 0.)),
+        Err(TriangulationError::OutOfDomain { index: 3 })
+    );
+    assert_eq!(canon(&big), before);
     let bad = pts(&[(0., 0.), (f64::INFINITY, 0.)]);
     assert_eq!(
         triangulate(&bad, Algorithm::BowyerWatson).err(),

@@ -286,16 +286,12 @@ fn non_finite_and_out_of_domain_are_typed_errors() {
         triangulate(&bad, Algorithm::DivideAndConquer).err(),
         Some(TriangulationError::NonFinite { index: 0 })
     );
-    // 2^0 and 2^997 in one set: no power of two brings both inside.
-    let bad = pts(&[(0., 0.), (1., 1.), (1e300, 0.)]);
-    assert!(matches!(
-        triangulate(&bad, Algorithm::DivideAndConquer).err(),
-        Some(TriangulationError::DynamicRange {
-            lowest_bit: 0,
-            magnitude: 997,
-            allowed_span: 342
-        })
-    ));
+    // 2^0 and 2^997 in one set: no power of two brings both inside, and
+    // since issue 19 item 1 that is no error: triangulated as given.
+    let wide = pts(&[(0., 0.), (1., 1.), (1e300, 0.)]);
+    let t = triangulate(&wide, Algorithm::DivideAndConquer).expect("every finite set");
+    assert!(t.scale().is_identity());
+    assert_eq!(triangles(&t), vec![[0, 2, 1]]);
 }
 
 /// Points times `2^600` and times `2^-900` (outside the domain, rescaled by
@@ -366,12 +362,16 @@ fn insert_into_a_rescaled_triangulation() -> TestResult {
         b.scale().point_to_input(b.points()[5]),
         Point::new(3. * f, 0.5 * f)
     );
-    // A point that does not fit the scale is refused, nothing changed.
+    // A point the scale cannot carry exactly (2^-1074 · 2^k underflows) is
+    // refused, nothing changed; any other finite point is accepted, inside
+    // the fast domain or not (issue 19 item 1).
     assert_eq!(
-        b.insert(Point::new(1.0, 0.0)),
+        b.insert(Point::new(f64::from_bits(1), 0.0)),
         Err(TriangulationError::OutOfDomain { index: 7 })
     );
     assert_eq!(b.points().len(), 7);
+    assert!(b.insert(Point::new(1.0, 0.0)).is_ok());
+    b.check()?;
     Ok(())
 }
 

@@ -19,9 +19,7 @@ fn check_triangulation(a: &[[f64; 2]]) {
     let pts: Vec<Point> = a.iter().map(|&p| Point::from(p)).collect();
     let t = match triangulate(&pts, Algorithm::DivideAndConquer) {
         Ok(t) => t,
-        Err(
-            e @ (TriangulationError::DynamicRange { .. } | TriangulationError::NonFinite { .. }),
-        ) => {
+        Err(e @ TriangulationError::NonFinite { .. }) => {
             eprintln!("rejected: {e}");
             return;
         }
