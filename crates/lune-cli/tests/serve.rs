@@ -405,11 +405,6 @@ fn bad_requests_get_4xx_with_a_message_and_the_server_keeps_running() {
         ),
         (r#"{"points": [], "hull": "round"}"#, 400, "hull"),
         (r#"{"points": [], "radius": -1}"#, 400, "radius"),
-        (
-            r#"{"points": [[1e300, 0], [0, 1e-300], [1, 1]], "layers": ["delaunay"]}"#,
-            400,
-            "triangulated",
-        ),
     ];
     for (body, status, needle) in cases {
         let r = post(s.addr, "/api/compute", body);
@@ -427,6 +422,14 @@ fn bad_requests_get_4xx_with_a_message_and_the_server_keeps_running() {
         r#"{"points": [[0,0],[1,0],[0,1]], "layers": ["delaunay"]}"#,
     );
     assert_eq!(ok.status, 200);
+    // Issue 19 item 1: coordinates spanning 2^-997 to 2^997 used to be
+    // refused (400, "cannot be triangulated"); every finite input is exact now.
+    let wide = post(
+        s.addr,
+        "/api/compute",
+        r#"{"points": [[1e300, 0], [0, 1e-300], [1, 1]], "layers": ["delaunay"]}"#,
+    );
+    assert_eq!(wide.status, 200, "{}", String::from_utf8_lossy(&wide.body));
 }
 
 #[test]
