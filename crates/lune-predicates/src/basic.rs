@@ -81,11 +81,14 @@ fn coord(p: Point) -> robust::Coord<f64> {
 /// (twice the signed area): positive is [`Orientation::CounterClockwise`].
 ///
 /// # Exactness
-/// Exact for finite input inside the domain of [`crate::domain`], in three
-/// stages: Shewchuk's floating-point filter (error bound `(3 + 16ε)ε` times
-/// `|detleft| + |detright|`); when the rounded determinant is exactly zero,
-/// the error-free stage of [`crate::errorfree`] (exact ties on grids and
-/// integers); Shewchuk's adaptive `orient2d`, through `robust`.
+/// Exact for **every finite input**, in three stages: Shewchuk's
+/// floating-point filter (error bound `(3 + 32ε)ε` times
+/// `|detleft| + |detright|`, plus `2^-1069` for underflow; overflow
+/// abstains); when the rounded determinant is exactly zero, the error-free
+/// stage of [`crate::errorfree`] (exact ties on grids and integers);
+/// Shewchuk's adaptive `orient2d` through `robust` when the three points lie
+/// in the degree-2 domain of [`crate::domain`], else the determinant in
+/// exact dyadic integers (which cannot overflow or underflow).
 ///
 /// # Degenerate cases
 /// Any two equal points, or three points on a line: [`Orientation::Collinear`].
@@ -187,13 +190,16 @@ pub fn orient2d_error_free(a: Point, b: Point, c: Point) -> Option<Ordering> {
 /// strictly inside their circle. A clockwise `a, b, c` flips the sign.
 ///
 /// # Exactness
-/// Exact inside the domain of [`crate::domain`], in four stages:
-/// Shewchuk's filter (bound `(10 + 96ε)ε` times the permanent); the
+/// Exact for **every finite input**, in four stages: Shewchuk's filter
+/// (bound `(10 + 128ε)ε` times the permanent, plus `2^-1066 (L + 1)` for
+/// underflow, `L` the sum of the three lifts; overflow abstains); the
 /// error-free stage of [`crate::errorfree`], which resolves exact ties on
 /// grids and integer input in a few integer operations; the integer stage
 /// (the determinant in 256-bit integers when the six differences are exact
 /// and span at most 62 bits: near-cocircular points such as samples of a
-/// circle); Shewchuk's adaptive `incircle`, through `robust`.
+/// circle); Shewchuk's adaptive `incircle` through `robust` when the four
+/// points lie in the degree-4 domain of [`crate::domain`], else the
+/// determinant in exact dyadic integers.
 ///
 /// # Degenerate cases
 /// Cocircular points give [`CircleSide::On`]; so do collinear `a, b, c` with
@@ -313,8 +319,9 @@ fn in_circle_proof(a: Point, b: Point, c: Point, d: Point, diffs: [f64; 6]) -> P
 }
 
 /// Filter stage of [`in_circle`] alone (see [`crate::stages`]): the sign of
-/// the in-circle determinant when Shewchuk's bound `(10 + 96ε)ε` certifies
-/// its `f64` evaluation, else `None`.
+/// the in-circle determinant when Shewchuk's bound (here `(10 + 128ε)ε`, plus
+/// the absolute term for underflow) certifies its `f64` evaluation, else
+/// `None`. Sound for every finite input.
 pub fn in_circle_filter(a: Point, b: Point, c: Point, d: Point) -> Option<Ordering> {
     let (_, det, permanent, absolute) = in_circle_eval(a, b, c, d);
     certified_sign(det, permanent, INCIRCLE_ERRBOUND_A, absolute)
@@ -370,8 +377,8 @@ pub fn in_circle_integer_stage(a: Point, b: Point, c: Point, d: Point) -> Option
 /// collinear or some coincide.
 ///
 /// # Exactness
-/// Exact in the domain of [`crate::domain`]: one adaptive `incircle`, plus up
-/// to four `orient2d` only on exact ties.
+/// Exact for every finite input: one [`in_circle`], plus up to four
+/// [`orient2d`] only on exact ties.
 ///
 /// # Preconditions
 /// The four points are distinct (lune merges duplicates before triangulating).

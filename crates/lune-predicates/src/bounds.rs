@@ -58,36 +58,36 @@ pub(crate) const UNDERFLOW_2: f64 = 1.6e-322; // 2^-1069 (32 times the least sub
 pub(crate) const UNDERFLOW_4: f64 = 1.265e-321; // 2^-1066 (256 times the least subnormal)
 
 /// Sign of a sum of two products of coordinate differences,
-/// `(a-o)·(b-o)`: products of two depth-1 leaves, depth 3. `(3 + 30ε)ε`.
+/// `(a-o)·(b-o)`: products of two depth-1 leaves, depth 3. `(3 + 36ε)ε`.
 pub(crate) const DOT_ERRBOUND: f64 = bound(3);
 
 /// Difference of two squared distances, `(dx² + dy²) - (ex² + ey²)`:
-/// squares depth 3, sums depth 4; also `|x-c|² - r²` (`r²` has depth 1). `(4 + 48ε)ε`.
+/// squares depth 3, sums depth 4; also `|x-c|² - r²` (`r²` has depth 1). `(4 + 56ε)ε`.
 pub(crate) const DIST2_ERRBOUND: f64 = bound(4);
 
 /// The lune-based beta test `β (r-p)·(q-p) - |r-p|²`: the dot product has
-/// depth 4, `β·dot` depth 5, `|r-p|²` depth 4. `(5 + 70ε)ε`.
+/// depth 4, `β·dot` depth 5, `|r-p|²` depth 4. `(5 + 80ε)ε`.
 pub(crate) const BETA_LUNE_ERRBOUND: f64 = bound(5);
 
 /// The circle-based beta test `(β-1)(β+1)·|p-r|²|q-r|² - β·β·D²`:
 /// `(β-1)(β+1)` depth 3, `|p-r|²|q-r|²` depth 4+4+1 = 9, their product 13;
-/// `β·β` depth 1, `D²` depth 9, their product 11. `(13 + 390ε)ε`.
+/// `β·β` depth 1, `D²` depth 9, their product 11. `(13 + 416ε)ε`.
 pub(crate) const BETA_CIRCLE_ERRBOUND: f64 = bound(13);
 
 /// The circumradius test `|ab|²·|bc|²·|ca|² - 4·O²·|pq|²`: lengths depth 4,
 /// the triple product 4+4+1 = 9 then 9+4+1 = 14; `O` depth 4, `O²` 9, `4·O²`
-/// exact, times `|pq|²` 9+4+1 = 14. `(14 + 448ε)ε`.
+/// exact, times `|pq|²` 9+4+1 = 14. `(14 + 476ε)ε`.
 pub(crate) const CIRCUMRADIUS_ERRBOUND: f64 = bound(14);
 
 /// The sign of `D = (C - A) - B` in [`crate::compare_distance_sum`] (three
 /// squared lengths of depth 4: `C - A` depth 5, `D` depth 5 for the lemma).
-/// One depth more than needed, `(6 + 96ε)ε`: the extra `ε·P̂` covers the
+/// One depth more than needed, `(6 + 108ε)ε`: the extra `ε·P̂` covers the
 /// absolute underflow errors of the rescaled evaluation (`docs/predicates.md`).
 pub(crate) const DISTANCE_SUM_D_ERRBOUND: f64 = bound(6);
 
 /// The sign of `D·D - 4·(A·B)` in [`crate::compare_distance_sum`]: `D` is a
 /// node of depth 6, `D·D` 6+6+1 = 13, `A·B` 9. One depth more than needed,
-/// `(14 + 448ε)ε`, for the same reason as [`DISTANCE_SUM_D_ERRBOUND`].
+/// `(14 + 476ε)ε`, for the same reason as [`DISTANCE_SUM_D_ERRBOUND`].
 pub(crate) const DISTANCE_SUM_ERRBOUND: f64 = bound(14);
 
 /// Shewchuk's `ccwerrboundA = (3 + 16ε)ε` for `orient2d`, times

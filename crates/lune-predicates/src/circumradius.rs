@@ -11,7 +11,8 @@ use crate::point::Point;
 use core::cmp::Ordering;
 
 /// Filter stage of [`compare_circumradius`] for a non-degenerate `abc`: the sign of
-/// `|ab|²|bc|²|ca|² - 4 O² |pq|²` (bound `(14 + 448ε)ε`).
+/// `|ab|²|bc|²|ca|² - 4 O² |pq|²` (bound `(14 + 476ε)ε` plus the absolute
+/// term; sound for every finite input).
 #[inline]
 pub fn circumradius_filter(a: Point, b: Point, c: Point, p: Point, q: Point) -> Option<Ordering> {
     let sq = |u: Point, v: Point| {
@@ -129,10 +130,13 @@ fn circumradius_expansion(a: Point, b: Point, c: Point, p: Point, q: Point) -> O
 /// `|ab|² |bc|² |ca|² - 4 O² |pq|²`, degree 6.
 ///
 /// # Exactness
-/// [`orient2d`] first (exact), then a filter with bound `(14 + 448ε)ε` times
-/// the permanent `|ab|²|bc|²|ca|² + 4 (|t1| + |t2|)² |pq|²`, the error-free
-/// stage, else exact (heap) expansions. Exact inside the degree-6 domain of [`crate::domain`]
-/// ([`MAX_DEGREE`](crate::domain::MAX_DEGREE) is this predicate's degree).
+/// [`orient2d`] first (exact), then a filter with bound `(14 + 476ε)ε` times
+/// the permanent `|ab|²|bc|²|ca|² + 4 (|t1| + |t2|)² |pq|²` plus
+/// `2^-1066 (S + 1)²` for underflow (`S` the sum of the four squared lengths
+/// and `|t1| + |t2|`), the error-free stage, else exact (heap) expansions
+/// inside the degree-6 domain of [`crate::domain`]
+/// ([`MAX_DEGREE`](crate::domain::MAX_DEGREE) is this predicate's degree),
+/// exact dyadic integers outside it: exact for every finite input.
 ///
 /// # Degenerate cases
 /// `a, b, c` collinear (or two of them equal): the circumradius is taken as

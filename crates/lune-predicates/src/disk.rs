@@ -51,7 +51,7 @@ impl DiskSide {
     }
 }
 
-/// Filter stage of the dot-product sign `sign((a-o)·(b-o))` (bound `(3 + 30ε)ε`).
+/// Filter stage of the dot-product sign `sign((a-o)·(b-o))` (bound `(3 + 36ε)ε`).
 #[inline]
 pub fn dot_filter(o: Point, a: Point, b: Point) -> Option<Ordering> {
     let t1 = (a.x - o.x) * (b.x - o.x);
@@ -172,9 +172,10 @@ fn dot_sign(o: Point, a: Point, b: Point) -> Ordering {
 /// `(a.x-p.x)(b.x-p.x) + (a.y-p.y)(b.y-p.y)`, degree 2.
 ///
 /// # Exactness
-/// Filter `(3 + 30ε)ε` times `|t1| + |t2|` (the two products), then the
-/// error-free stage, the integer stage (`i128`), and exact stack
-/// expansions; exact inside the degree-2 domain of [`crate::domain`].
+/// Filter `(3 + 36ε)ε` times `|t1| + |t2|` (the two products) plus
+/// `2^-1069`, then the error-free stage, the integer stage (`i128`), and
+/// exact stack expansions inside the degree-2 domain of [`crate::domain`]
+/// (exact dyadic integers outside it): exact for every finite input.
 ///
 /// # Degenerate cases
 /// `a == p` or `b == p`: `Equal`. `a == b != p`: `Greater`.
@@ -210,8 +211,9 @@ pub fn angle_sign(p: Point, a: Point, b: Point) -> Ordering {
 /// (`m` the midpoint), degree 2.
 ///
 /// # Exactness
-/// As [`angle_sign`]: filter `(3 + 30ε)ε`, error-free stage, integer
-/// stage, exact stack expansions; exact inside the degree-2 domain.
+/// As [`angle_sign`]: filter `(3 + 36ε)ε`, error-free stage, integer
+/// stage, exact stack expansions (dyadic integers outside the domain);
+/// exact for every finite input.
 ///
 /// # Degenerate cases
 /// `r == p` or `r == q`: `On` (they lie on the circle). `p == q`: the disk
@@ -248,8 +250,8 @@ pub fn diametral_side(p: Point, q: Point, r: Point) -> DiskSide {
 ///
 /// # Exactness
 /// Two [`compare_distance`](crate::compare_distance) calls (filter
-/// `(4 + 48ε)ε` each, then the error-free, integer and stack-expansion
-/// stages); exact inside the degree-2 domain.
+/// `(4 + 56ε)ε` each, then the error-free, integer and stack-expansion
+/// stages); exact for every finite input.
 ///
 /// # Degenerate cases
 /// `r == p` or `r == q`: `On` (each end point lies on the other's circle).
@@ -273,7 +275,7 @@ pub fn lune_side(p: Point, q: Point, r: Point) -> DiskSide {
     DiskSide::from_sign(from_p.max(from_q))
 }
 
-/// Filter stage of one beta-lune disk: the sign of `|r-p|² - β (r-p)·(q-p)` (bound `(5 + 70ε)ε`).
+/// Filter stage of one beta-lune disk: the sign of `|r-p|² - β (r-p)·(q-p)` (bound `(5 + 80ε)ε`).
 #[inline]
 pub fn beta_lune_filter(p: Point, q: Point, r: Point, beta: f64) -> Option<Ordering> {
     let (wx, wy) = (r.x - p.x, r.y - p.y);
@@ -371,10 +373,12 @@ fn beta_disk_sign(p: Point, q: Point, r: Point, beta: f64) -> Ordering {
 /// the coordinates, linear in `β`; combined by their maximum.
 ///
 /// # Exactness
-/// Filter `(5 + 70ε)ε` times `|r-p|² + β(|t1| + |t2|)`, then the
-/// error-free stage, else exact stack expansions, the product with `β` included (`β` is the given `f64`, taken
-/// exactly). Exact for points inside the degree-4 domain of
-/// [`crate::domain`] and `1 ≤ β ≤` [`MAX_BETA`](crate::domain::MAX_BETA).
+/// Filter `(5 + 80ε)ε` times `|r-p|² + β(|t1| + |t2|)` plus
+/// `2^-1069 (|β| + 1)`, then the error-free stage, else exact stack
+/// expansions, the product with `β` included (`β` is the given `f64`, taken
+/// exactly), for points inside the degree-4 domain of [`crate::domain`] and
+/// `1 ≤ β ≤` [`MAX_BETA`](crate::domain::MAX_BETA), exact dyadic integers
+/// otherwise: exact for every finite input and every finite `β`.
 ///
 /// # Degenerate cases
 /// `r == p` or `r == q`: `On`. `p == q`: both disks shrink to the point `p`:
@@ -406,7 +410,7 @@ pub fn beta_lune_side(p: Point, q: Point, r: Point, beta: f64) -> DiskSide {
 }
 
 /// Filter stage of [`beta_circle_side`] for `D ≥ 0`: the sign of
-/// `β² D² - (β-1)(β+1) |p-r|² |q-r|²` with `D = (p-r)·(q-r)` (bound `(13 + 390ε)ε`).
+/// `β² D² - (β-1)(β+1) |p-r|² |q-r|²` with `D = (p-r)·(q-r)` (bound `(13 + 416ε)ε`).
 #[inline]
 pub fn beta_circle_filter(p: Point, q: Point, r: Point, beta: f64) -> Option<Ordering> {
     let (ax, ay) = (p.x - r.x, p.y - r.y);
@@ -525,10 +529,13 @@ fn beta_circle_expansion(p: Point, q: Point, r: Point, beta: f64) -> Ordering {
 /// permanent equals its value and `β` near 1 costs no precision.
 ///
 /// # Exactness
-/// Filter `(3 + 30ε)ε` on `D`, then `(13 + 390ε)ε` on the quartic, the
-/// error-free stage, else exact (heap) expansions (with `β² - 1` exact). Exact for points inside the
-/// degree-6 domain of [`crate::domain`] (β counts as a coordinate of
-/// granularity `2^-52`) and `1 ≤ β ≤` [`MAX_BETA`](crate::domain::MAX_BETA).
+/// Filter `(3 + 36ε)ε` on `D`, then `(13 + 416ε)ε` on the quartic (plus
+/// `2^-1066 (W + 1)²` for underflow, `W = β² + |β² - 1| + |p-r|² + |q-r|²`),
+/// the error-free stage, else exact (heap) expansions (with `β² - 1` exact)
+/// for points inside the degree-6 domain of [`crate::domain`] (β counts as a
+/// coordinate of granularity `2^-52`) and `1 ≤ β ≤`
+/// [`MAX_BETA`](crate::domain::MAX_BETA), exact dyadic integers otherwise:
+/// exact for every finite input and every finite `β`.
 ///
 /// # Degenerate cases
 /// `r == p` or `r == q`: `On`. `r` on the open segment `pq`: `Inside`

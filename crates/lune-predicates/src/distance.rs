@@ -70,7 +70,7 @@ fn lengths_integer_from(p: &Proof, diffs: [f64; 4]) -> Option<Ordering> {
 }
 
 /// Filter stage of [`compare_lengths`]: the sign of `|a-b|² - |c-d|²` when the
-/// `f64` evaluation is certified by the error bound `(4 + 48ε)ε`, else `None`.
+/// `f64` evaluation is certified by the error bound `(4 + 56ε)ε`, else `None`.
 #[inline]
 pub fn lengths_filter(a: Point, b: Point, c: Point, d: Point) -> Option<Ordering> {
     let (x1, y1) = (a.x - b.x, a.y - b.y);
@@ -131,14 +131,16 @@ fn lengths_after_filter(a: Point, b: Point, c: Point, d: Point) -> Ordering {
 /// `(a.x-b.x)² + (a.y-b.y)² - (c.x-d.x)² - (c.y-d.y)²`, degree 2.
 ///
 /// # Exactness
-/// Exact for all points inside the degree-2 domain of [`crate::domain`]. A
-/// floating-point filter (error bound `(4 + 48ε)ε` times the sum of the two
-/// squared lengths; derivation in `docs/predicates.md`) answers unless the
+/// Exact for **every finite input**. A floating-point filter (error bound
+/// `(4 + 56ε)ε` times the sum of the two squared lengths, plus `2^-1069`
+/// for underflow; overflow abstains; derivation in `docs/predicates.md`)
+/// answers unless the
 /// lengths are within about 4 ulps of each other; then the error-free stage
 /// ([`crate::errorfree`]: exact ties on grids), the integer stage (exact
 /// differences spanning at most 62 bits, in `i128`), and last the exact
-/// polynomial in stack expansions (two exact differences per segment,
-/// squared and summed; no allocation).
+/// polynomial: in stack expansions (two exact differences per segment,
+/// squared and summed; no allocation) when the four points lie in the
+/// degree-2 domain of [`crate::domain`], else in exact dyadic integers.
 ///
 /// # Degenerate cases
 /// A segment with equal endpoints has length 0: `compare_lengths(a, a, c, d)`
@@ -170,8 +172,8 @@ pub fn compare_lengths(a: Point, b: Point, c: Point, d: Point) -> Ordering {
 /// `(q.x-p.x)² + (q.y-p.y)² - (r.x-p.x)² - (r.y-p.y)²`, degree 2.
 ///
 /// # Exactness
-/// [`compare_lengths`]`(p, q, p, r)`: same filter `(4 + 48ε)ε`, same exact
-/// path; exact inside the degree-2 domain of [`crate::domain`].
+/// [`compare_lengths`]`(p, q, p, r)`: same filter `(4 + 56ε)ε`, same exact
+/// path; exact for every finite input.
 ///
 /// # Degenerate cases
 /// `q == r` gives `Equal`; `q == p != r` gives `Less`.
@@ -191,7 +193,7 @@ pub fn compare_distance(p: Point, q: Point, r: Point) -> Ordering {
     compare_lengths(p, q, p, r)
 }
 
-/// Filter stage of [`compare_distance_to`] (bound `(4 + 48ε)ε`; `r²` has rounding depth 1).
+/// Filter stage of [`compare_distance_to`] (bound `(4 + 56ε)ε`; `r²` has rounding depth 1).
 #[inline]
 pub fn distance_to_filter(c: Point, r: f64, x: Point) -> Option<Ordering> {
     let (dx, dy) = (x.x - c.x, x.y - c.y);
@@ -258,10 +260,11 @@ fn distance_to_after_filter(c: Point, r: f64, x: Point) -> Ordering {
 /// `(x.x-c.x)² + (x.y-c.y)² - r²`, degree 2 (in `c`, `x` and `r`).
 ///
 /// # Exactness
-/// Filter `(4 + 48ε)ε` (the sum of `|x-c|²` and `r²` as permanent), the
-/// error-free stage, then exact stack expansions. Exact when `c`, `x` and `r` together lie in the
-/// degree-2 domain: check `domain::in_domain(&[c, x, Point::new(r, 0.0)], 2)`
-/// (a computed centre can lie far outside the input's range).
+/// Filter `(4 + 56ε)ε` (the sum of `|x-c|²` and `r²` as permanent, plus
+/// `2^-1069`), the error-free stage, then exact stack expansions when `c`,
+/// `x` and `r` together lie in the degree-2 domain, else exact dyadic
+/// integers: exact for every finite `c`, `r`, `x` (a computed centre far
+/// outside the input's range included).
 ///
 /// # Degenerate cases
 /// `r == 0`: `Equal` iff `x == c`, else `Greater`.

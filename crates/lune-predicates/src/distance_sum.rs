@@ -23,7 +23,7 @@ fn pow2(s: i32) -> f64 {
 
 /// Filter stage of [`compare_distance_sum`]: the sign of
 /// `|p-q| - (|a-b| + |c-d|)` when the `f64` evaluation of `D = C - A - B`
-/// (bound `(6 + 96ε)ε`) and of `D² - 4AB` (bound `(14 + 448ε)ε`) certifies
+/// (bound `(6 + 108ε)ε`) and of `D² - 4AB` (bound `(14 + 476ε)ε`) certifies
 /// it, else `None`. Sound for every finite input: an overflowing difference
 /// abstains, and differences outside `[2^-100, 2^100]` are first rescaled by
 /// a power of two (the signs are homogeneous).
@@ -137,7 +137,7 @@ fn distance_sum_after_filter(
 /// # Exactness
 /// Exact for **all finite `f64` input**, with no domain condition (unlike
 /// the expansion predicates, which are exact inside [`crate::domain`]): a
-/// floating-point filter (bounds `(6 + 96ε)ε` on `D` and `(14 + 448ε)ε` on
+/// floating-point filter (bounds `(6 + 108ε)ε` on `D` and `(14 + 476ε)ε` on
 /// `D² - 4AB` times their permanents, on differences rescaled by a power of
 /// two into a window where nothing overflows and every underflow is
 /// negligible; derivation in `docs/predicates.md`) answers except on

@@ -1,7 +1,8 @@
-//! Exact signed integers for the last stage of
-//! [`crate::compare_distance_sum`], which is exact for every finite input,
-//! with no domain condition (the expansion predicates need the inputs inside
-//! [`crate::domain`]).
+//! Exact signed integers for the *dyadic* last stage of every predicate:
+//! the stage that runs when a call's arguments lie outside the fast domain
+//! of [`crate::domain`] (where the expansion stages could overflow or lose
+//! an error term to underflow), and the last stage of
+//! [`crate::compare_distance_sum`] on every input.
 //!
 //! Every finite `f64` is a dyadic value `±m · 2^e` (`m < 2^53`,
 //! `-1074 ≤ e ≤ 971`). Shifting a set of such values to their common lowest
@@ -9,13 +10,16 @@
 //! a polynomial with integer coefficients that is homogeneous of degree `d`
 //! gets multiplied by `2^(-d·e₀) > 0`: its sign is that of the same
 //! polynomial on the integers. The integers here have at most
-//! `53 + 971 + 1074 = 2098` bits, their degree-4 products about 8,400:
-//! sign-magnitude with little-endian `u64` limbs, schoolbook
-//! multiplication, nothing can overflow or underflow.
+//! `53 + 971 + 1074 = 2098` bits, their degree-6 products (the circumradius
+//! test) about 12,600: sign-magnitude with little-endian `u64` limbs,
+//! schoolbook multiplication, nothing can overflow or underflow. `β` in the
+//! beta predicates is converted with its own unit (`β = n·2^e`), and the
+//! power of two moved to the side where it is an integer factor.
 //!
-//! Only what the predicate needs: conversion, `+`, `-`, `×`, shift by a few
-//! bits, sign. Small and slow by design; it runs only on inputs the
-//! floating-point filter cannot decide.
+//! Only what the predicates need: conversion, `+`, `-`, `×`, shift, sign.
+//! Small and slow by design (microseconds a call); it runs only on calls
+//! that the filter, the error-free and the integer stages cannot decide and
+//! whose arguments lie outside the fast domain.
 
 use core::cmp::Ordering;
 

@@ -24,12 +24,21 @@
 //! | [`compare_circumradius`] | circumradius of `abc` against `\|pq\|` | 6 |
 //! | [`compare_distance_sum`] | `\|pq\|` against `\|ab\| + \|cd\|` (SIG) | 4 |
 //!
-//! Exactness holds for all finite `f64` input inside the *domain* of the
-//! predicate (no overflow, no harmful underflow of any intermediate); see
-//! [`domain`] for the range and for the exact power-of-two rescaling that
-//! brings a point set into it ([`domain::MAX_DEGREE`] covers every predicate
-//! but [`compare_distance_sum`], which is exact for all finite input: its
-//! last stage is exact integer arithmetic on dyadic values, not expansions).
+//! Every predicate is exact for **every finite `f64` input**, whatever the
+//! span of its arguments (`1e-200` beside `1e200`, subnormals beside
+//! `f64::MAX`). The filters are sound on all finite input (an overflow makes
+//! them abstain; the absolute errors of underflowing products are covered by
+//! an absolute term of each bound), and the last stage is chosen per call:
+//! when the call's own arguments lie in the *fast domain* ([`domain`]: no
+//! intermediate of the expansion stages can overflow or underflow), the
+//! expansions or `robust`; otherwise the same polynomial on the arguments
+//! as exact integers in units of their common lowest bit (arbitrary
+//! precision, no overflow or underflow possible; the private `dyadic`
+//! module). The domain test runs only after the filter and the error-free
+//! and integer stages have declined, so typical input pays nothing for it.
+//! [`domain::Scale`] finds the power-of-two rescaling that brings a point set
+//! into the fast domain, when one exists ([`domain::MAX_DEGREE`] covers every
+//! predicate).
 //! Between the filter and the exact stage, every predicate runs the
 //! *error-free stage* of [`errorfree`]: a proof, in a few integer operations
 //! on exponents, that the `f64` evaluation made no rounding error at all,
