@@ -6,11 +6,12 @@
 //! # Property
 //! For a decoded case (predicate, points, β, radius):
 //! 1. `domain::Scale::for_points` on the points (and the radius, for
-//!    `compare_distance_to`) at the predicate's degree either reports
-//!    `DomainError::DynamicRange`, which must be justified (the span, recomputed
-//!    here independently from the bits, exceeds the allowed span), or gives a
-//!    scale `s`; then scaling must be exact (`s.invert(s.apply(p)) == p`) and land
-//!    inside the domain.
+//!    `compare_distance_to`) at the predicate's degree gives a scale `s` for
+//!    every finite case; scaling must be exact (`s.invert(s.apply(p)) == p`)
+//!    and land inside the domain, unless the span (recomputed here
+//!    independently from the bits) exceeds what the domain allows, and then
+//!    `s` must be the identity (issue 19 item 1: the predicates are exact
+//!    outside the domain too).
 //! 2. The predicate on the scaled points equals the oracle's sign on the
 //!    ORIGINAL points (sign invariance under positive power-of-two scaling is
 //!    part of what is tested).
@@ -27,7 +28,7 @@ use crate::bytes::{circle65, pow2, spread_coordinate, ulps, Bytes, Frame};
 use crate::print::{f64_lit, points_lit, test_fn};
 use core::cmp::Ordering;
 use lune_oracle::predicates as oracle;
-use lune_predicates::domain::{self, DomainError, Scale, MAX_BETA};
+use lune_predicates::domain::{self, Scale, MAX_BETA};
 use lune_predicates::{self as lp, stages, CircleSide, Orientation, Point};
 
 /// The predicates under test.
@@ -648,25 +649,18 @@ pub fn check(case: &PredicateCase) -> Result<(), String> {
     }
     let scale = match Scale::for_points(&dom, degree) {
         Ok(s) => s,
-        Err(DomainError::DynamicRange {
-            degree: dd,
-            lowest_bit,
-            magnitude,
-            allowed_span,
-        }) => {
-            // Out of the domain: reported. Is the report right?
-            let coords: Vec<f64> = dom.iter().flat_map(|p| [p.x, p.y]).collect();
-            let want_span = domain::highest_exponent(degree) - domain::lowest_exponent(degree);
-            return match span_of(&coords) {
-                Some((g, h)) if dd == degree && g == lowest_bit && h == magnitude && allowed_span == want_span && h - g > want_span => Ok(()),
-                other => Err(format!(
-                    "Scale::for_points reported DynamicRange {{ lowest_bit: {lowest_bit}, magnitude: {magnitude}, \
-                     allowed_span: {allowed_span} }} but the bits give {other:?} (allowed {want_span})"
-                )),
-            };
-        }
         Err(e) => return Err(format!("Scale::for_points failed on finite points: {e}")),
     };
+    // Too wide for any power of two (span recomputed from the bits): the identity.
+    let coords: Vec<f64> = dom.iter().flat_map(|p| [p.x, p.y]).collect();
+    let allowed = domain::highest_exponent(degree) - domain::lowest_exponent(degree);
+    let too_wide = matches!(span_of(&coords), Some((g, h)) if h - g > allowed);
+    if too_wide && !scale.is_identity() {
+        return Err(format!(
+            "span wider than {allowed} but Scale::for_points gave 2^{}",
+            scale.exponent()
+        ));
+    }
     let p: Vec<Point> = v.iter().map(|&q| scale.apply(Point::from(q))).collect();
     let radius = scale.apply_value(case.radius);
     for (q, orig) in p.iter().zip(v) {
@@ -689,7 +683,7 @@ pub fn check(case: &PredicateCase) -> Result<(), String> {
         }
         scaled.push(Point::new(radius, 0.0));
     }
-    if !domain::in_domain(&scaled, degree) {
+    if !too_wide && !domain::in_domain(&scaled, degree) {
         return Err(format!(
             "scale {} does not bring the points into the degree-{degree} domain",
             scale.exponent()

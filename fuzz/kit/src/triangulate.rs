@@ -14,10 +14,12 @@
 //!
 //! # Property
 //! * Input outside the domain is rescaled by `triangulate` (an exact power of
-//!   two) and triangulated like any other; only a set whose coordinates span
-//!   more binary orders than the domain holds is refused, with
-//!   `TriangulationError::DynamicRange` (recomputed here), never a panic.
-//! * Otherwise `check()` passes; duplicates map to their first occurrence;
+//!   two) and triangulated like any other; a set whose coordinates span more
+//!   binary orders than the domain holds is triangulated as given (issue 19
+//!   item 1: the predicates are exact on every finite input); only a
+//!   non-finite coordinate is refused (`NonFinite`, recomputed here), never
+//!   with a panic.
+//! * Every finite set: `check()` passes; duplicates map to their first occurrence;
 //!   no input point is strictly inside any triangle's circumcircle
 //!   (`empty_circle_violations`, exact); the edges are those of the triangles,
 //!   or the sorted path when all points are collinear; for at most
@@ -30,7 +32,6 @@
 //!   same triangulation too.
 
 use crate::bytes::{circle65, pow2, spread_coordinate, ulps, Bytes, Frame};
-use crate::predicates::span_of;
 use crate::print::{points_lit, test_fn};
 use lune_delaunay::{triangulate, Algorithm, Point, Triangulation, TriangulationError};
 use lune_oracle::delaunay as oracle;
@@ -213,30 +214,13 @@ fn triangles(t: &Triangulation) -> Vec<[usize; 3]> {
     v
 }
 
-/// The error `triangulate` must return, recomputed from the documented
-/// domain: a non-finite coordinate, or coordinates whose lowest set bit and
-/// magnitude (read by `span_of`) span more binary orders than the degree-6
-/// domain holds, so that no power of two moves them inside.
+/// The error `triangulate` must return: the first non-finite coordinate;
+/// every finite set is triangulated, whatever its span.
 fn expected_error(points: &[[f64; 2]]) -> Option<TriangulationError> {
-    use lune_predicates::domain::{highest_exponent, lowest_exponent, MAX_DEGREE};
-    let (mut g_min, mut h_max) = (i32::MAX, i32::MIN);
-    for (index, p) in points.iter().enumerate() {
-        if !p[0].is_finite() || !p[1].is_finite() {
-            return Some(TriangulationError::NonFinite { index });
-        }
-        if let Some((g, h)) = span_of(p) {
-            g_min = g_min.min(g);
-            h_max = h_max.max(h);
-        }
-    }
-    let allowed_span = highest_exponent(MAX_DEGREE) - lowest_exponent(MAX_DEGREE);
-    (h_max != i32::MIN && h_max - g_min > allowed_span).then_some(
-        TriangulationError::DynamicRange {
-            lowest_bit: g_min,
-            magnitude: h_max,
-            allowed_span,
-        },
-    )
+    points
+        .iter()
+        .position(|p| !p[0].is_finite() || !p[1].is_finite())
+        .map(|index| TriangulationError::NonFinite { index })
 }
 
 /// Run the property of the module docs on one case.
