@@ -462,7 +462,10 @@ mod tests {
             [Point::new(1e-200, 0.0), Point::new(1e200, 0.0)],
             [Point::new(1e-90, 1.0), Point::new(1.0, 0.0)],
             [Point::new(f64::MAX, 0.0), Point::new(0.0, 1.0)],
-            [Point::new(f64::from_bits(1), -f64::MAX), Point::new(-0.0, 1.0)],
+            [
+                Point::new(f64::from_bits(1), -f64::MAX),
+                Point::new(-0.0, 1.0),
+            ],
         ] {
             assert_eq!(scale_of(&pts)?, 0, "{pts:?}");
             assert!(matches!(prepare(&pts)?.points, Cow::Borrowed(_)));

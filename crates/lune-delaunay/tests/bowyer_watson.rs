@@ -333,9 +333,21 @@ fn insert_bad_point_is_a_typed_error_and_changes_nothing() -> TestResult {
     // Issue 19 item 1: at the identity scale every finite point is accepted,
     // far outside the fast domain or not (it used to be OutOfDomain).
     assert_eq!(t.insert(Point::new(0., 1e300)), Ok(VertexId::from_index(3)));
-    assert_eq!(t.insert(Point::new(1e-300, f64::from_bits(1))), Ok(VertexId::from_index(4)));
+    assert_eq!(
+        t.insert(Point::new(1e-300, f64::from_bits(1))),
+        Ok(VertexId::from_index(4))
+    );
     t.check()?;
-    assert_eq!(canon(&t), canon(&bw(&pts(&[(0., 0.), (1., 0.), (0., 1.), (0., 1e300), (1e-300, 5e-324)]))));
+    assert_eq!(
+        canon(&t),
+        canon(&bw(&pts(&[
+            (0., 0.),
+            (1., 0.),
+            (0., 1.),
+            (0., 1e300),
+            (1e-300, 5e-324)
+        ])))
+    );
     // A rescaled triangulation refuses a point its scale cannot carry exactly.
     let f = 2f64.powi(700);
     let mut big = bw(&pts(&[(0., 0.), (f, 0.), (0., f)]));

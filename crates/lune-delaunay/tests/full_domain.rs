@@ -114,7 +114,10 @@ fn mixed_points(max: usize) -> impl Strategy<Value = Vec<Point>> {
             };
             v.into_iter()
                 .map(|(x, y)| Point::new(x, y))
-                .chain(grid.into_iter().map(|(x, y)| Point::new(f64::from(x) * f, f64::from(y) * f)))
+                .chain(
+                    grid.into_iter()
+                        .map(|(x, y)| Point::new(f64::from(x) * f, f64::from(y) * f)),
+                )
                 .collect()
         })
 }

@@ -277,8 +277,7 @@ fn in_circle_exact(a: Point, b: Point, c: Point, d: Point, diffs: [f64; 6], det:
 /// determinant on the coordinates as exact integers (`dyadic.rs`).
 #[inline(never)]
 fn in_circle_dyadic(a: Point, b: Point, c: Point, d: Point) -> Ordering {
-    let [ax, ay, bx, by, cx, cy, dx, dy] =
-        integers([a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y]);
+    let [ax, ay, bx, by, cx, cy, dx, dy] = integers([a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y]);
     let (adx, ady) = (ax.sub(&dx), ay.sub(&dy));
     let (bdx, bdy) = (bx.sub(&dx), by.sub(&dy));
     let (cdx, cdy) = (cx.sub(&dx), cy.sub(&dy));

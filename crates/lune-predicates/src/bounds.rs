@@ -182,8 +182,14 @@ mod tests {
         };
         assert!(to_rational(ORIENT_ERRBOUND_A) * &slack >= shewchuk(3, 16));
         assert!(to_rational(INCIRCLE_ERRBOUND_A) * &slack >= shewchuk(10, 96));
-        assert_eq!(to_rational(UNDERFLOW_2), BigRational::new(BigInt::one(), BigInt::one() << 1069usize));
-        assert_eq!(to_rational(UNDERFLOW_4), BigRational::new(BigInt::one(), BigInt::one() << 1066usize));
+        assert_eq!(
+            to_rational(UNDERFLOW_2),
+            BigRational::new(BigInt::one(), BigInt::one() << 1069usize)
+        );
+        assert_eq!(
+            to_rational(UNDERFLOW_4),
+            BigRational::new(BigInt::one(), BigInt::one() << 1066usize)
+        );
     }
 
     #[test]
@@ -198,8 +204,14 @@ mod tests {
         // Underflow: a value at the absolute term is not certified, overflow abstains.
         assert_eq!(certified_sign(a, 0.0, DOT_ERRBOUND, a), None);
         assert_eq!(certified_sign(2.0 * a, 0.0, DOT_ERRBOUND, a), Some(Greater));
-        assert_eq!(certified_sign(f64::INFINITY, f64::INFINITY, DOT_ERRBOUND, a), None);
+        assert_eq!(
+            certified_sign(f64::INFINITY, f64::INFINITY, DOT_ERRBOUND, a),
+            None
+        );
         assert_eq!(certified_sign(f64::NAN, f64::NAN, DOT_ERRBOUND, a), None);
-        assert_eq!(certified_sign(-f64::INFINITY, f64::NAN, DOT_ERRBOUND, a), None);
+        assert_eq!(
+            certified_sign(-f64::INFINITY, f64::NAN, DOT_ERRBOUND, a),
+            None
+        );
     }
 }

@@ -30,7 +30,12 @@ pub fn circumradius_filter(a: Point, b: Point, c: Point, p: Point, q: Point) -> 
     let permanent = lhs + (4.0 * (o_perm * o_perm)) * lpq;
     // Underflow: at most 32 (S + 1)² errors of 2^-1075 (`docs/predicates.md`).
     let s = lab + lbc + lca + lpq + o_perm + 1.0;
-    certified_sign(lhs - rhs, permanent, CIRCUMRADIUS_ERRBOUND, (s * s) * UNDERFLOW_4)
+    certified_sign(
+        lhs - rhs,
+        permanent,
+        CIRCUMRADIUS_ERRBOUND,
+        (s * s) * UNDERFLOW_4,
+    )
 }
 
 /// Error-free stage of [`circumradius_filter`]'s polynomial (see

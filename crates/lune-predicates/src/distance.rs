@@ -102,8 +102,7 @@ pub(crate) fn dist2_int(ux: &Int, uy: &Int, vx: &Int, vy: &Int) -> Int {
 /// The dyadic last stage of [`compare_lengths`] (`dyadic.rs`).
 #[inline(never)]
 fn lengths_dyadic(a: Point, b: Point, c: Point, d: Point) -> Ordering {
-    let [ax, ay, bx, by, cx, cy, dx, dy] =
-        integers([a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y]);
+    let [ax, ay, bx, by, cx, cy, dx, dy] = integers([a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y]);
     dist2_int(&ax, &ay, &bx, &by)
         .sub(&dist2_int(&cx, &cy, &dx, &dy))
         .sign()

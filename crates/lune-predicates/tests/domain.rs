@@ -215,7 +215,11 @@ fn mixed_spans_keep_the_identity_and_stay_exact() -> Result<(), TestCaseError> {
         p(f64::MAX, -f64::from_bits(1)),
     ];
     for d in [2, 4, 6] {
-        assert_eq!(Scale::for_points(&pts, d), Ok(Scale::IDENTITY), "degree {d}");
+        assert_eq!(
+            Scale::for_points(&pts, d),
+            Ok(Scale::IDENTITY),
+            "degree {d}"
+        );
     }
     check_scaled(&pts, Scale::IDENTITY)?;
     // 1.0 with 0.1 (lowest bit 2^-56) and 1e100: rescaled for degree 2, identity for degree 6.

@@ -77,11 +77,7 @@ fn any_points(n: usize) -> impl Strategy<Value = Vec<P>> {
 /// Each point near `1e200` or near `1e-200` (`2^±664`), with random
 /// significands: the mixed-scale sets of the issue.
 fn two_scales(n: usize) -> impl Strategy<Value = Vec<P>> {
-    prop::collection::vec(
-        (any::<bool>(), any::<i32>(), any::<i32>(), -8i32..8),
-        n,
-    )
-    .prop_map(|v| {
+    prop::collection::vec((any::<bool>(), any::<i32>(), any::<i32>(), -8i32..8), n).prop_map(|v| {
         v.into_iter()
             .map(|(big, mx, my, k)| {
                 let e = if big { 664 } else { -664 - 31 } + k;
@@ -148,7 +144,14 @@ fn extreme_ties(n: usize) -> impl Strategy<Value = Vec<P>> {
 /// integers, times `2^e`, kicked by an ulp or not.
 fn extreme_collinear() -> impl Strategy<Value = Vec<P>> {
     (
-        (-50i64..50, -50i64..50, -9i64..9, -9i64..9, -5i64..5, -5i64..5),
+        (
+            -50i64..50,
+            -50i64..50,
+            -9i64..9,
+            -9i64..9,
+            -5i64..5,
+            -5i64..5,
+        ),
         -1074i32..=1000,
         -1i32..=1,
     )
@@ -332,9 +335,27 @@ proptest! {
 #[test]
 fn issue19_item1_the_reported_sets() {
     let sets: [&[P]; 3] = [
-        &[[0., 0.], [1., 0.], [1e-90, 1.], [1e200, 1e-200], [-1e-200, 1e200]],
-        &[[0., 0.], [f64::MAX, 0.], [0., 1.], [f64::MAX, f64::MAX], [-f64::MAX, 1.]],
-        &[[1e-200, 0.], [0., 1e-200], [1e200, 0.], [0., 1e200], [1e-200, 1e-200]],
+        &[
+            [0., 0.],
+            [1., 0.],
+            [1e-90, 1.],
+            [1e200, 1e-200],
+            [-1e-200, 1e200],
+        ],
+        &[
+            [0., 0.],
+            [f64::MAX, 0.],
+            [0., 1.],
+            [f64::MAX, f64::MAX],
+            [-f64::MAX, 1.],
+        ],
+        &[
+            [1e-200, 0.],
+            [0., 1e-200],
+            [1e200, 0.],
+            [0., 1e200],
+            [1e-200, 1e-200],
+        ],
     ];
     for s in sets {
         let n = s.len();
@@ -400,7 +421,10 @@ fn issue19_item1_an_underflowing_product_defeats_a_relative_bound() {
     assert_eq!((dx, dx * dy), (0.1, f64::from_bits(1)));
     assert_eq!((a[1] - c[1]) * (b[0] - c[0]), 0.0);
     assert_eq!(lp::orient2d(pt(a), pt(b), pt(c)), Orientation::Clockwise);
-    assert_eq!(lp::orient2d(pt(b), pt(a), pt(c)), Orientation::CounterClockwise);
+    assert_eq!(
+        lp::orient2d(pt(b), pt(a), pt(c)),
+        Orientation::CounterClockwise
+    );
 }
 
 /// Underflow in the filters: every product of these differences is below
@@ -411,8 +435,16 @@ fn issue19_item1_underflowing_products_are_not_certified_wrongly() {
     let t = f64::from_bits(1); // 2^-1074
     for (a, b, c) in [
         ([0., 0.], [3. * t, 1e-300], [1e-300, 5. * t]),
-        ([0., 0.], [1.5e-162, 1.5e-162], [1.5e-162, 1.5000000000000002e-162]),
-        ([t, t], [2f64.powi(-540), 2f64.powi(-535)], [2f64.powi(-534), 2f64.powi(-539)]),
+        (
+            [0., 0.],
+            [1.5e-162, 1.5e-162],
+            [1.5e-162, 1.5000000000000002e-162],
+        ),
+        (
+            [t, t],
+            [2f64.powi(-540), 2f64.powi(-535)],
+            [2f64.powi(-534), 2f64.powi(-539)],
+        ),
     ] {
         let o = match lp::orient2d(pt(a), pt(b), pt(c)) {
             Orientation::CounterClockwise => Ordering::Greater,
@@ -420,7 +452,10 @@ fn issue19_item1_underflowing_products_are_not_certified_wrongly() {
             Orientation::Collinear => Ordering::Equal,
         };
         assert_eq!(o, oracle::orient2d(a, b, c), "{a:?} {b:?} {c:?}");
-        assert_eq!(lp::angle_sign(pt(a), pt(b), pt(c)), oracle::angle_sign(a, b, c));
+        assert_eq!(
+            lp::angle_sign(pt(a), pt(b), pt(c)),
+            oracle::angle_sign(a, b, c)
+        );
         assert_eq!(
             lp::compare_distance(pt(a), pt(b), pt(c)),
             oracle::compare_distance(a, b, c)
