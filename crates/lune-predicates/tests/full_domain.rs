@@ -276,7 +276,8 @@ proptest! {
     fn issue19_item1_distance_to_on_every_finite_input(v in points(3)) {
         // The radius: a coordinate of the third point, or the exact distance of a lattice tie.
         let (c, x) = (pt(v[0]), pt(v[1]));
-        for r in [v[2][0], v[2][1], (v[1][0] - v[0][0]).abs()] {
+        // (The last is the exact tie when the difference is exact; it may overflow: skipped.)
+        for r in [v[2][0], v[2][1], (v[1][0] - v[0][0]).abs()].into_iter().filter(|r| r.is_finite()) {
             let want = oracle::compare_distance_to(v[0], r, v[1]);
             prop_assert_eq!(lp::compare_distance_to(c, r, x), want);
             check(stages::distance_to_filter(c, r, x), want, "filter")?;
