@@ -83,7 +83,7 @@ fn coord(p: Point) -> robust::Coord<f64> {
 /// # Exactness
 /// Exact for **every finite input**, in three stages: Shewchuk's
 /// floating-point filter (error bound `(3 + 32ε)ε` times
-/// `|detleft| + |detright|`, plus `2^-1069` for underflow; overflow
+/// `|detleft| + |detright|`, plus `2^-1022` for underflow; overflow
 /// abstains); when the rounded determinant is exactly zero, the error-free
 /// stage of [`crate::errorfree`] (exact ties on grids and integers);
 /// Shewchuk's adaptive `orient2d` through `robust` when the three points lie
@@ -191,7 +191,7 @@ pub fn orient2d_error_free(a: Point, b: Point, c: Point) -> Option<Ordering> {
 ///
 /// # Exactness
 /// Exact for **every finite input**, in four stages: Shewchuk's filter
-/// (bound `(10 + 128ε)ε` times the permanent, plus `2^-1066 (L + 1)` for
+/// (bound `(10 + 128ε)ε` times the permanent, plus `2^-1022 (L + 1)` for
 /// underflow, `L` the sum of the three lifts; overflow abstains); the
 /// error-free stage of [`crate::errorfree`], which resolves exact ties on
 /// grids and integer input in a few integer operations; the integer stage
@@ -225,7 +225,7 @@ pub fn in_circle(a: Point, b: Point, c: Point, d: Point) -> CircleSide {
 /// The `f64` evaluation of the in-circle determinant, exactly as `robust`
 /// (and `predicates.c`) performs it: the six differences
 /// `[adx, bdx, cdx, ady, bdy, cdy]`, `det`, its permanent, and the absolute
-/// term of the bound, `2^-1066 (L + 1)` with `L` the sum of the three lifts
+/// term of the bound, `2^-1022 (L + 1)` with `L` the sum of the three lifts
 /// (it covers the underflow errors, `docs/predicates.md`).
 #[inline]
 fn in_circle_eval(a: Point, b: Point, c: Point, d: Point) -> ([f64; 6], f64, f64, f64) {

@@ -30,7 +30,9 @@
 //! of the factors it meets on its way to the root. Each filter adds to its
 //! bound a term `A` (`UNDERFLOW_*`, formula in each predicate) that covers
 //! the sum of these, with a factor of at least 8 to spare (the roundings of
-//! `A` itself and of `fl(C · P̂)`, which may underflow by `η` too, included);
+//! `A` itself and of `fl(C · P̂)`, which may underflow by `η` too, included;
+//! the unit is in fact `2^-1022`, far more, so that the hot path never
+//! computes with subnormals);
 //! derivations in `docs/predicates.md`, "Every finite input". For degree-2
 //! forms `A` is a constant; for degrees 4 and 6 it is a constant times a
 //! power of a sum of the squared lengths the filter has computed anyway.
@@ -47,15 +49,23 @@ const fn bound(k: u32) -> f64 {
     (k as f64 + (2 * k * k + 6 * k) as f64 * EPSILON) * EPSILON
 }
 
-/// `2^-1069 = 64 η`: the absolute term of the degree-2 filters (`orient2d`,
-/// the distance comparisons, the dot product), whose evaluations have at
-/// most four products, each off by at most `η = 2^-1075` when it underflows.
-pub(crate) const UNDERFLOW_2: f64 = 1.6e-322; // 2^-1069 (32 times the least subnormal)
+/// `2^-1022` (the least normal `f64`): the absolute term of the degree-2
+/// filters (`orient2d`, the distance comparisons, the dot product), whose
+/// evaluations have at most four products, each off by at most
+/// `η = 2^-1075` when it underflows: `2^-1069 = 64η` would do. The term is
+/// the least *normal* value instead, because arithmetic on subnormal
+/// operands or results is slow on x86 (a microcode assist per operation:
+/// with `2^-1066` as the unit of the degree-4 term, `in_circle` on random
+/// points cost three times as much). Larger is sound, only more cautious, and
+/// only for values below `2^-1022`.
+pub(crate) const UNDERFLOW_2: f64 = f64::MIN_POSITIVE;
 
-/// `2^-1066 = 512 η`: the unit of the absolute terms of the degree-4 and -6
-/// filters, multiplied by `(L + 1)` or `(S + 1)²` for a sum `L`, `S` of
-/// squared lengths (`docs/predicates.md`).
-pub(crate) const UNDERFLOW_4: f64 = 1.265e-321; // 2^-1066 (256 times the least subnormal)
+/// `2^-1022`: the unit of the absolute terms of the degree-4 and -6 filters,
+/// multiplied by `(L + 1)` or `(S + 1)²` for a sum `L`, `S` of squared
+/// lengths (`docs/predicates.md`; `2^-1066 = 512η` would do, see
+/// [`UNDERFLOW_2`] for why a normal value). The factor is at least 1, so the
+/// product is normal too (or infinite, and the filter abstains).
+pub(crate) const UNDERFLOW_4: f64 = f64::MIN_POSITIVE;
 
 /// Sign of a sum of two products of coordinate differences,
 /// `(a-o)·(b-o)`: products of two depth-1 leaves, depth 3. `(3 + 36ε)ε`.
@@ -182,14 +192,11 @@ mod tests {
         };
         assert!(to_rational(ORIENT_ERRBOUND_A) * &slack >= shewchuk(3, 16));
         assert!(to_rational(INCIRCLE_ERRBOUND_A) * &slack >= shewchuk(10, 96));
-        assert_eq!(
-            to_rational(UNDERFLOW_2),
-            BigRational::new(BigInt::one(), BigInt::one() << 1069usize)
-        );
-        assert_eq!(
-            to_rational(UNDERFLOW_4),
-            BigRational::new(BigInt::one(), BigInt::one() << 1066usize)
-        );
+        // The absolute terms are at least the 64η and 512η units the derivation needs.
+        let unit = |k: usize| BigRational::new(BigInt::one(), BigInt::one() << k);
+        assert!(to_rational(UNDERFLOW_2) >= unit(1069));
+        assert!(to_rational(UNDERFLOW_4) >= unit(1066));
+        assert!(UNDERFLOW_2.is_normal() && UNDERFLOW_4.is_normal());
     }
 
     #[test]

@@ -137,7 +137,7 @@ fn circumradius_expansion(a: Point, b: Point, c: Point, p: Point, q: Point) -> O
 /// # Exactness
 /// [`orient2d`] first (exact), then a filter with bound `(14 + 476ε)ε` times
 /// the permanent `|ab|²|bc|²|ca|² + 4 (|t1| + |t2|)² |pq|²` plus
-/// `2^-1066 (S + 1)²` for underflow (`S` the sum of the four squared lengths
+/// `2^-1022 (S + 1)²` for underflow (`S` the sum of the four squared lengths
 /// and `|t1| + |t2|`), the error-free stage, else exact (heap) expansions
 /// inside the degree-6 domain of [`crate::domain`]
 /// ([`MAX_DEGREE`](crate::domain::MAX_DEGREE) is this predicate's degree),

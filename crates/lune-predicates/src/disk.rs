@@ -173,7 +173,7 @@ fn dot_sign(o: Point, a: Point, b: Point) -> Ordering {
 ///
 /// # Exactness
 /// Filter `(3 + 36ε)ε` times `|t1| + |t2|` (the two products) plus
-/// `2^-1069`, then the error-free stage, the integer stage (`i128`), and
+/// `2^-1022`, then the error-free stage, the integer stage (`i128`), and
 /// exact stack expansions inside the degree-2 domain of [`crate::domain`]
 /// (exact dyadic integers outside it): exact for every finite input.
 ///
@@ -374,7 +374,7 @@ fn beta_disk_sign(p: Point, q: Point, r: Point, beta: f64) -> Ordering {
 ///
 /// # Exactness
 /// Filter `(5 + 80ε)ε` times `|r-p|² + β(|t1| + |t2|)` plus
-/// `2^-1069 (|β| + 1)`, then the error-free stage, else exact stack
+/// `2^-1022 (|β| + 1)`, then the error-free stage, else exact stack
 /// expansions, the product with `β` included (`β` is the given `f64`, taken
 /// exactly), for points inside the degree-4 domain of [`crate::domain`] and
 /// `1 ≤ β ≤` [`MAX_BETA`](crate::domain::MAX_BETA), exact dyadic integers
@@ -530,7 +530,7 @@ fn beta_circle_expansion(p: Point, q: Point, r: Point, beta: f64) -> Ordering {
 ///
 /// # Exactness
 /// Filter `(3 + 36ε)ε` on `D`, then `(13 + 416ε)ε` on the quartic (plus
-/// `2^-1066 (W + 1)²` for underflow, `W = β² + |β² - 1| + |p-r|² + |q-r|²`),
+/// `2^-1022 (W + 1)²` for underflow, `W = β² + |β² - 1| + |p-r|² + |q-r|²`),
 /// the error-free stage, else exact (heap) expansions (with `β² - 1` exact)
 /// for points inside the degree-6 domain of [`crate::domain`] (β counts as a
 /// coordinate of granularity `2^-52`) and `1 ≤ β ≤`

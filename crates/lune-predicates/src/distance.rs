@@ -131,7 +131,7 @@ fn lengths_after_filter(a: Point, b: Point, c: Point, d: Point) -> Ordering {
 ///
 /// # Exactness
 /// Exact for **every finite input**. A floating-point filter (error bound
-/// `(4 + 56ε)ε` times the sum of the two squared lengths, plus `2^-1069`
+/// `(4 + 56ε)ε` times the sum of the two squared lengths, plus `2^-1022`
 /// for underflow; overflow abstains; derivation in `docs/predicates.md`)
 /// answers unless the
 /// lengths are within about 4 ulps of each other; then the error-free stage
@@ -260,7 +260,7 @@ fn distance_to_after_filter(c: Point, r: f64, x: Point) -> Ordering {
 ///
 /// # Exactness
 /// Filter `(4 + 56ε)ε` (the sum of `|x-c|²` and `r²` as permanent, plus
-/// `2^-1069`), the error-free stage, then exact stack expansions when `c`,
+/// `2^-1022`), the error-free stage, then exact stack expansions when `c`,
 /// `x` and `r` together lie in the degree-2 domain, else exact dyadic
 /// integers: exact for every finite `c`, `r`, `x` (a computed centre far
 /// outside the input's range included).

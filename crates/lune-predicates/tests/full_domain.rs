@@ -409,7 +409,8 @@ fn issue19_item1_the_reported_sets() {
 /// `t2 = 2^-1018 · 2^-57 = 2^-1075` exactly rounds (to even) to 0. The
 /// computed determinant is `+2^-1074`, far above the relative bound
 /// `(3 + 32ε)ε · 2^-1074` (which rounds to 0); the exact one is negative.
-/// Without the absolute term `2^-1069` the filter certified the wrong sign.
+/// Without the absolute term (`2^-1069` would do; lune adds `2^-1022`) the
+/// filter certified the wrong sign.
 #[test]
 fn issue19_item1_an_underflowing_product_defeats_a_relative_bound() {
     let (a, b, c) = (
