@@ -202,15 +202,27 @@ pub fn in_domain(points: &[Point], degree: u32) -> bool {
 /// `2^lowest_exponent(degree)` and below `2^highest_exponent(degree)` in
 /// magnitude. The per-call test in front of every expansion stage (and of
 /// `robust`): a few integer operations per value, on the slow path only.
+///
+/// A value of magnitude at least `2^(lowest + 52)` is a normal `f64` whose
+/// last significand bit is worth at least `2^lowest`, so its lowest set bit
+/// passes; for such values (all but tiny ones) the test is two comparisons,
+/// and only smaller non-zero ones have their exponents read.
 #[inline]
 pub(crate) fn fits(values: impl IntoIterator<Item = f64>, degree: u32) -> bool {
     let (g_min, h_max) = (lowest_exponent(degree), highest_exponent(degree));
+    // 2^(g_min + 52) and 2^h_max are normal for every degree in 1..=MAX_DEGREE.
+    let low = f64::from_bits(((g_min + 52 + 1023) as u64) << 52);
+    let high = f64::from_bits(((h_max + 1023) as u64) << 52);
     values.into_iter().all(|x| {
-        if x == 0.0 {
-            return true;
+        let a = x.abs();
+        if a >= low {
+            a < high
+        } else if a == 0.0 {
+            true
+        } else {
+            let (lo, hi) = exponents(x);
+            lo >= g_min && hi <= h_max
         }
-        let (lo, hi) = exponents(x);
-        lo >= g_min && hi <= h_max
     })
 }
 
@@ -408,6 +420,48 @@ mod tests {
         let pts = [Point::new(2f64.powi(600), 0.), Point::new(1., 0.)];
         assert!(Scale::for_points(&pts, 6).unwrap().is_identity());
         assert!(!Scale::for_points(&pts, 2).unwrap().is_identity());
+    }
+
+    /// The comparison shortcut of `fits` agrees with the exponent test.
+    #[test]
+    fn fits_shortcut_agrees_with_the_exponents() {
+        for d in 1..=MAX_DEGREE {
+            let (g, h) = (lowest_exponent(d), highest_exponent(d));
+            let slow = |x: f64| {
+                x == 0.0 || {
+                    let (lo, hi) = exponents(x);
+                    lo >= g && hi <= h
+                }
+            };
+            let mut v = vec![
+                0.0,
+                -0.0,
+                f64::MAX,
+                f64::MIN_POSITIVE,
+                f64::from_bits(1),
+                0.1,
+                1e-100,
+            ];
+            for e in -1074..=1023 {
+                let p = if e >= -1022 {
+                    f64::from_bits(((e + 1023) as u64) << 52)
+                } else {
+                    f64::from_bits(1 << (e + 1074))
+                };
+                v.extend([
+                    p,
+                    -p,
+                    p * 1.5,
+                    p * (1.0 + f64::EPSILON),
+                    p * 0.75,
+                    (p * 3.0) / 7.0,
+                ]);
+            }
+            for x in v.into_iter().filter(|x| x.is_finite()) {
+                assert_eq!(fits([x], d), slow(x), "degree {d}, {x:e}");
+            }
+            assert!(!fits([f64::INFINITY], d) && !fits([f64::NAN], d));
+        }
     }
 
     #[test]
