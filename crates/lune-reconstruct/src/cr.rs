@@ -548,10 +548,12 @@ mod tests {
     #[test]
     fn bad_input_is_an_error() {
         assert!(cr_points(&[Point::new(f64::NAN, 0.0)], HullPolicy::Finite).is_err());
+        // A span no power of two fits (1e300 beside 1) is no error since issue
+        // 19 item 1: the predicates are exact on every finite input.
         assert!(cr_points(
             &[Point::new(1e300, 0.0), Point::new(0.0, 1.0)],
             HullPolicy::Finite
         )
-        .is_err());
+        .is_ok());
     }
 }
