@@ -1,6 +1,8 @@
 //! Distance comparisons: `compare_distance`, `compare_lengths`, `compare_distance_to`.
 
-use crate::bounds::{certified_sign, DIST2_ERRBOUND};
+use crate::bounds::{certified_sign, DIST2_ERRBOUND, UNDERFLOW_2};
+use crate::domain::fits;
+use crate::dyadic::{integers, Int};
 use crate::errorfree::Proof;
 use crate::expansion::{Expansion, Stack};
 use crate::integer::quadratic_integer;
@@ -68,21 +70,42 @@ fn lengths_integer_from(p: &Proof, diffs: [f64; 4]) -> Option<Ordering> {
 }
 
 /// Filter stage of [`compare_lengths`]: the sign of `|a-b|² - |c-d|²` when the
-/// `f64` evaluation is certified by the error bound `(4 + 48ε)ε`, else `None`.
+/// `f64` evaluation is certified by the error bound `(4 + 56ε)ε`, else `None`.
 #[inline]
 pub fn lengths_filter(a: Point, b: Point, c: Point, d: Point) -> Option<Ordering> {
     let (x1, y1) = (a.x - b.x, a.y - b.y);
     let (x2, y2) = (c.x - d.x, c.y - d.y);
     let l1 = x1 * x1 + y1 * y1;
     let l2 = x2 * x2 + y2 * y2;
-    certified_sign(l1 - l2, l1 + l2, DIST2_ERRBOUND)
+    certified_sign(l1 - l2, l1 + l2, DIST2_ERRBOUND, UNDERFLOW_2)
 }
 
-/// Exact stage of [`compare_lengths`]: the sign of `|a-b|² - |c-d|²` in
-/// expansion arithmetic, on the stack (at most 32 components), no allocation.
+/// Exact stage of [`compare_lengths`], for every finite input: the sign of
+/// `|a-b|² - |c-d|²` in expansion arithmetic on the stack (at most 32
+/// components, no allocation) inside the degree-2 domain, else in exact
+/// dyadic integers.
 pub fn lengths_exact(a: Point, b: Point, c: Point, d: Point) -> Ordering {
-    let diff: Stack<32> = dist2_stack(a, b).sub(&dist2_stack(c, d));
-    diff.sign()
+    if fits([a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y], 2) {
+        let diff: Stack<32> = dist2_stack(a, b).sub(&dist2_stack(c, d));
+        diff.sign()
+    } else {
+        lengths_dyadic(a, b, c, d)
+    }
+}
+
+/// `|u - v|²` in exact integers.
+pub(crate) fn dist2_int(ux: &Int, uy: &Int, vx: &Int, vy: &Int) -> Int {
+    let (dx, dy) = (ux.sub(vx), uy.sub(vy));
+    dx.mul(&dx).add(&dy.mul(&dy))
+}
+
+/// The dyadic last stage of [`compare_lengths`] (`dyadic.rs`).
+#[inline(never)]
+fn lengths_dyadic(a: Point, b: Point, c: Point, d: Point) -> Ordering {
+    let [ax, ay, bx, by, cx, cy, dx, dy] = integers([a.x, a.y, b.x, b.y, c.x, c.y, d.x, d.y]);
+    dist2_int(&ax, &ay, &bx, &by)
+        .sub(&dist2_int(&cx, &cy, &dx, &dy))
+        .sign()
 }
 
 /// The stages after the filter, out of line so that the filtered path stays small.
@@ -107,14 +130,16 @@ fn lengths_after_filter(a: Point, b: Point, c: Point, d: Point) -> Ordering {
 /// `(a.x-b.x)² + (a.y-b.y)² - (c.x-d.x)² - (c.y-d.y)²`, degree 2.
 ///
 /// # Exactness
-/// Exact for all points inside the degree-2 domain of [`crate::domain`]. A
-/// floating-point filter (error bound `(4 + 48ε)ε` times the sum of the two
-/// squared lengths; derivation in `docs/predicates.md`) answers unless the
+/// Exact for **every finite input**. A floating-point filter (error bound
+/// `(4 + 56ε)ε` times the sum of the two squared lengths, plus `2^-1022`
+/// for underflow; overflow abstains; derivation in `docs/predicates.md`)
+/// answers unless the
 /// lengths are within about 4 ulps of each other; then the error-free stage
 /// ([`crate::errorfree`]: exact ties on grids), the integer stage (exact
 /// differences spanning at most 62 bits, in `i128`), and last the exact
-/// polynomial in stack expansions (two exact differences per segment,
-/// squared and summed; no allocation).
+/// polynomial: in stack expansions (two exact differences per segment,
+/// squared and summed; no allocation) when the four points lie in the
+/// degree-2 domain of [`crate::domain`], else in exact dyadic integers.
 ///
 /// # Degenerate cases
 /// A segment with equal endpoints has length 0: `compare_lengths(a, a, c, d)`
@@ -146,8 +171,8 @@ pub fn compare_lengths(a: Point, b: Point, c: Point, d: Point) -> Ordering {
 /// `(q.x-p.x)² + (q.y-p.y)² - (r.x-p.x)² - (r.y-p.y)²`, degree 2.
 ///
 /// # Exactness
-/// [`compare_lengths`]`(p, q, p, r)`: same filter `(4 + 48ε)ε`, same exact
-/// path; exact inside the degree-2 domain of [`crate::domain`].
+/// [`compare_lengths`]`(p, q, p, r)`: same filter `(4 + 56ε)ε`, same exact
+/// path; exact for every finite input.
 ///
 /// # Degenerate cases
 /// `q == r` gives `Equal`; `q == p != r` gives `Less`.
@@ -167,13 +192,13 @@ pub fn compare_distance(p: Point, q: Point, r: Point) -> Ordering {
     compare_lengths(p, q, p, r)
 }
 
-/// Filter stage of [`compare_distance_to`] (bound `(4 + 48ε)ε`; `r²` has rounding depth 1).
+/// Filter stage of [`compare_distance_to`] (bound `(4 + 56ε)ε`; `r²` has rounding depth 1).
 #[inline]
 pub fn distance_to_filter(c: Point, r: f64, x: Point) -> Option<Ordering> {
     let (dx, dy) = (x.x - c.x, x.y - c.y);
     let l = dx * dx + dy * dy;
     let r2 = r * r;
-    certified_sign(l - r2, l + r2, DIST2_ERRBOUND)
+    certified_sign(l - r2, l + r2, DIST2_ERRBOUND, UNDERFLOW_2)
 }
 
 /// Error-free stage of [`compare_distance_to`] (see [`crate::errorfree`]):
@@ -192,10 +217,24 @@ pub fn distance_to_error_free(c: Point, r: f64, x: Point) -> Option<Ordering> {
     p.sign(det)
 }
 
-/// Exact stage of [`compare_distance_to`], on the stack (at most 18 components).
+/// Exact stage of [`compare_distance_to`], for every finite input: on the
+/// stack (at most 18 components) inside the degree-2 domain (`r` counted as
+/// a coordinate), else in exact dyadic integers.
 pub fn distance_to_exact(c: Point, r: f64, x: Point) -> Ordering {
-    let diff: Stack<18> = dist2_stack(x, c).sub(&Stack::<2>::product(r, r));
-    diff.sign()
+    if fits([c.x, c.y, r, x.x, x.y], 2) {
+        let diff: Stack<18> = dist2_stack(x, c).sub(&Stack::<2>::product(r, r));
+        diff.sign()
+    } else {
+        distance_to_dyadic(c, r, x)
+    }
+}
+
+/// The dyadic last stage of [`compare_distance_to`] (`dyadic.rs`; `r` is
+/// in the units of the coordinates, the form is homogeneous of degree 2).
+#[inline(never)]
+fn distance_to_dyadic(c: Point, r: f64, x: Point) -> Ordering {
+    let [cx, cy, r, xx, xy] = integers([c.x, c.y, r, x.x, x.y]);
+    dist2_int(&xx, &xy, &cx, &cy).sub(&r.mul(&r)).sign()
 }
 
 #[inline(never)]
@@ -220,10 +259,11 @@ fn distance_to_after_filter(c: Point, r: f64, x: Point) -> Ordering {
 /// `(x.x-c.x)² + (x.y-c.y)² - r²`, degree 2 (in `c`, `x` and `r`).
 ///
 /// # Exactness
-/// Filter `(4 + 48ε)ε` (the sum of `|x-c|²` and `r²` as permanent), the
-/// error-free stage, then exact stack expansions. Exact when `c`, `x` and `r` together lie in the
-/// degree-2 domain: check `domain::in_domain(&[c, x, Point::new(r, 0.0)], 2)`
-/// (a computed centre can lie far outside the input's range).
+/// Filter `(4 + 56ε)ε` (the sum of `|x-c|²` and `r²` as permanent, plus
+/// `2^-1022`), the error-free stage, then exact stack expansions when `c`,
+/// `x` and `r` together lie in the degree-2 domain, else exact dyadic
+/// integers: exact for every finite `c`, `r`, `x` (a computed centre far
+/// outside the input's range included).
 ///
 /// # Degenerate cases
 /// `r == 0`: `Equal` iff `x == c`, else `Greater`.
