@@ -734,7 +734,15 @@ fn reconstructions_never_refuse_valid_input_for_a_construction_out_of_range() {
     for (name, text) in &files {
         let f = d.join(name);
         std::fs::write(&f, text).unwrap();
-        for kind in ["crust", "nn-crust", "conservative-crust", "cr", "crwn", "curve", "curve-noisy"] {
+        for kind in [
+            "crust",
+            "nn-crust",
+            "conservative-crust",
+            "cr",
+            "crwn",
+            "curve",
+            "curve-noisy",
+        ] {
             let o = lune(&["graph", kind, path(&f), "--format", "none"]);
             assert_eq!(
                 o.status.code(),
@@ -745,7 +753,15 @@ fn reconstructions_never_refuse_valid_input_for_a_construction_out_of_range() {
         }
     }
     let o = lune_in(&d, &["demo", "--shape", "zigzag"]);
-    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let help = ok(&lune(&["demo", "--help"]));
-    assert!(help.contains("zigzag"), "demo --help names every accepted shape");
+    assert!(
+        help.contains("zigzag"),
+        "demo --help names every accepted shape"
+    );
 }

@@ -22,22 +22,6 @@ pub enum TriangulationError {
         /// Input index of the first such point.
         index: usize,
     },
-    /// **Never returned** since issue 19 item 1: the predicates are exact
-    /// for every finite `f64`, so a set whose coordinates span more binary
-    /// orders of magnitude than any power-of-two rescaling fits (`1e-200`
-    /// beside `1e200`) is triangulated as it is. The variant stays only so
-    /// that code which names it keeps compiling (the enum is
-    /// `#[non_exhaustive]`); it will be removed. Its fields described the
-    /// span: every coordinate a multiple of `2^lowest_bit` and below
-    /// `2^magnitude`, with `magnitude - lowest_bit` above `allowed_span`.
-    DynamicRange {
-        /// `G`: the smallest exponent of a lowest set bit over the coordinates.
-        lowest_bit: i32,
-        /// `H`: every coordinate is below `2^H` in magnitude.
-        magnitude: i32,
-        /// The largest span `H - G` the domain allows.
-        allowed_span: i32,
-    },
     /// More points than vertex labels (`u32`) can address.
     TooManyPoints {
         /// Number of points given.
@@ -62,17 +46,6 @@ impl core::fmt::Display for TriangulationError {
                 f,
                 "point {index} cannot be represented exactly at the triangulation's scale \
                  (its coordinates times the scale's power of two underflow or overflow)"
-            ),
-            TriangulationError::DynamicRange {
-                lowest_bit,
-                magnitude,
-                allowed_span,
-            } => write!(
-                f,
-                "the coordinates span too many binary orders of magnitude for exact predicates: \
-                 finest bit 2^{lowest_bit}, magnitude below 2^{magnitude}, a span of {} where \
-                 the exact domain allows {allowed_span} (no exact power-of-two rescaling fits)",
-                magnitude - lowest_bit
             ),
             TriangulationError::TooManyPoints { count, max } => {
                 write!(f, "{count} points given, at most {max} supported")
