@@ -1,8 +1,6 @@
 """lune.read: the formats every `lune` command reads, with the CLI's errors (issue 16 item 2:
 "... the Python package")."""
 
-import subprocess
-
 import numpy as np
 import pytest
 
@@ -34,8 +32,7 @@ def test_every_format_gives_the_same_points(tmp_path):
 
 
 def test_a_sampled_ply_gives_its_truth_edges(cli, tmp_path):
-    ply = subprocess.run([cli, "sample", "circle", "--n", "12", "--format", "ply"],
-                         check=True, capture_output=True).stdout
+    ply = cli("sample", "circle", "--n", "12", "--format", "ply").stdout
     pts, edges = lune.read(ply)
     assert pts.shape == (12, 2)
     assert edges.shape == (12, 2)
