@@ -459,9 +459,11 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
             ));
         }
         for p in paths {
-            let text = fs::read_to_string(&p)
-                .map_err(|e| usage(format!("cannot read {}: {e}", p.display())))?;
-            files.push((p.display().to_string(), text));
+            // Bytes, not text: a binary PLY is read like an ASCII one (and a bad file of
+            // either kind is skipped with a warning, below).
+            let bytes =
+                fs::read(&p).map_err(|e| usage(format!("cannot read {}: {e}", p.display())))?;
+            files.push((p.display().to_string(), bytes));
         }
     }
     fs::create_dir_all(&args.out).map_err(|e| {

@@ -607,7 +607,26 @@ fn experiment_reads_ply_files_under_data() {
     let ply = ok(&lune(&[
         "sample", "circle", "--eps", "0.2", "--format", "ply",
     ]));
-    std::fs::write(data.join("clean").join("circ_eps0.2.ply"), ply).unwrap();
+    std::fs::write(data.join("clean").join("circ_eps0.2.ply"), &ply).unwrap();
+    // Issue 19 item 6: a binary PLY aborted the experiment, an empty one gave rows with eps
+    // NaN; a malformed ASCII one was skipped. Now the binary file is an instance, and the
+    // empty and the malformed ones are skipped with a warning each.
+    let c = lune_io::ply::read(&ply).unwrap();
+    std::fs::write(
+        data.join("clean").join("bin_eps0.2.ply"),
+        lune_io::ply::write_binary(&c.points, &c.edges),
+    )
+    .unwrap();
+    std::fs::write(
+        data.join("clean").join("empty_eps0.1.ply"),
+        "ply\nformat ascii 1.0\nelement vertex 0\nproperty double x\nproperty double y\nend_header\n",
+    )
+    .unwrap();
+    std::fs::write(
+        data.join("clean").join("bad_eps0.1.ply"),
+        "ply\nformat ascii 1.0\nelement vertex 2\n",
+    )
+    .unwrap();
     let out = d.join("out");
     let o = lune_in(
         &d,
@@ -631,11 +650,23 @@ fn experiment_reads_ply_files_under_data() {
         ],
     );
     ok(&o);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(stderr.contains("empty_eps0.1.ply: no points"), "{stderr}");
+    assert!(stderr.contains("bad_eps0.1.ply"), "{stderr}");
     let csv = std::fs::read_to_string(out.join("curve-data.csv")).unwrap();
-    let row = csv.lines().nth(1).unwrap();
     assert!(
-        row.starts_with("circ_eps0.2,0.2,0,0,cr-finite,16,true,true"),
-        "{row}"
+        !csv.contains("NaN") && !csv.contains("empty") && !csv.contains("bad_"),
+        "{csv}"
+    );
+    let rows: Vec<&str> = csv.lines().skip(1).collect();
+    assert_eq!(rows.len(), 2, "{csv}");
+    assert!(
+        rows[0].starts_with("bin_eps0.2,0.2,0,0,cr-finite,16,true,true"),
+        "{csv}"
+    );
+    assert!(
+        rows[1].starts_with("circ_eps0.2,0.2,0,0,cr-finite,16,true,true"),
+        "{csv}"
     );
     // One eps level, one noise level: a table, and no chart (a chart needs an axis).
     assert!(out.join("curve-data.md").exists() && !out.join("curve-data.svg").exists());

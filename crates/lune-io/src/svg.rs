@@ -151,8 +151,10 @@ pub struct Figure {
     /// The data box's left and top sides (the frame's origin, before padding).
     lo_x: f64,
     hi_y: f64,
-    /// Frame units per half data unit (`map` works with half-differences: no overflow).
+    /// Frame units per half data unit, as `scale · 2^exp` (`map` works with half-differences:
+    /// no overflow; the power of two keeps the factor finite for subnormal and huge data).
     scale: f64,
+    exp: i32,
     /// Padding (frame units) that centres a narrow or flat data box in the frame.
     pad_x: f64,
     pad_y: f64,
@@ -184,16 +186,36 @@ impl Figure {
     /// drawn) sets the line unit. A box narrower than [`MIN_WIDTH`] or flatter than a tenth of
     /// the frame is centred in a frame of that size.
     pub fn fit_box(lo: Point, hi: Point, n: usize) -> Figure {
-        // Differences of huge coordinates may overflow: work with half-differences.
-        let half_w = hi.x / 2.0 - lo.x / 2.0;
-        let half_h = hi.y / 2.0 - lo.y / 2.0;
+        // Differences of huge coordinates may overflow, halves of subnormal ones underflow:
+        // `half_diff` takes whichever form is exact, times `2^exp`.
+        let (half_w, half_h) = (half_diff(hi.x, lo.x, 0), half_diff(hi.y, lo.y, 0));
         let side = half_w.max(half_h);
         // `scale` maps half-differences to frame units; a point or a box of no finite size
         // gets an arbitrary scale (2: one data unit is one frame unit).
-        let ok = side > 0.0 && side.is_finite();
-        let scale = if ok { FRAME / side } else { 2.0 };
+        let tiny = side < 2f64.powi(-1000);
+        let full = if tiny {
+            (hi.x - lo.x).max(hi.y - lo.y)
+        } else {
+            side
+        };
+        let ok = full > 0.0 && full.is_finite();
+        // `side · 2^exp` in [1, 2): `FRAME / side` itself overflows for a subnormal box.
+        let exp = match (ok, tiny) {
+            (false, _) => 0,
+            (true, false) => -(side.log2().floor() as i32),
+            // The full difference of tiny coordinates is exact; its half is `full · 2^-1`.
+            (true, true) => -(full.log2().floor() as i32) + 1,
+        };
+        let scale = if ok {
+            FRAME / half_diff(hi.x, lo.x, exp).max(half_diff(hi.y, lo.y, exp))
+        } else {
+            2.0
+        };
         let (fw, fh) = if ok {
-            ((half_w * scale).max(0.0), (half_h * scale).max(0.0))
+            (
+                (half_diff(hi.x, lo.x, exp) * scale).max(0.0),
+                (half_diff(hi.y, lo.y, exp) * scale).max(0.0),
+            )
         } else {
             (0.0, 0.0)
         };
@@ -202,6 +224,7 @@ impl Figure {
             lo_x: lo.x,
             hi_y: hi.y,
             scale,
+            exp,
             pad_x: (width - fw) / 2.0,
             pad_y: (height - fh) / 2.0,
             width,
@@ -221,9 +244,19 @@ impl Figure {
     /// The frame position of a data point (x right, y down), an inexact construction.
     pub fn map(&self, p: Point) -> (f64, f64) {
         (
-            MARGIN + self.pad_x + (p.x / 2.0 - self.lo_x / 2.0) * self.scale,
-            TITLE_BAND + MARGIN + self.pad_y + (self.hi_y / 2.0 - p.y / 2.0) * self.scale,
+            MARGIN + self.pad_x + half_diff(p.x, self.lo_x, self.exp) * self.scale,
+            TITLE_BAND + MARGIN + self.pad_y + half_diff(self.hi_y, p.y, self.exp) * self.scale,
         )
+    }
+
+    /// A half data length in frame units.
+    fn to_frame(&self, half: f64) -> f64 {
+        times_pow2(half, self.exp) * self.scale
+    }
+
+    /// A length in frame units as a data length.
+    fn to_data(&self, frame: f64) -> f64 {
+        2.0 * times_pow2(frame / self.scale, -self.exp)
     }
 
     /// The top and bottom of the plot area (margins included), in SVG user units: the caption
@@ -365,7 +398,7 @@ impl Figure {
             let _ = write!(
                 self.body,
                 "<circle cx=\"{x:.2}\" cy=\"{y:.2}\" r=\"{:.2}\"/>",
-                r / 2.0 * self.scale
+                self.to_frame(r / 2.0)
             );
         }
         self.body.push_str("</g>\n");
@@ -378,10 +411,10 @@ impl Figure {
     }
 
     /// The scale bar's length in data units: 1, 2 or 5 times a power of ten, the largest such
-    /// length not above a fifth of the plot's width (`None` if the frame has no finite scale).
+    /// length not above a fifth of the plot's width (`None` if the frame has no finite scale,
+    /// or the length is too small for a power of ten: a subnormal box).
     pub fn scale_bar_length(&self) -> Option<f64> {
-        // A frame unit is 2 / scale data units.
-        let target = 0.2 * self.width * (2.0 / self.scale);
+        let target = self.to_data(0.2 * self.width);
         if !(target > 0.0 && target.is_finite()) {
             return None;
         }
@@ -415,7 +448,7 @@ impl Figure {
             );
         }
         if let Some(len) = self.scale_bar_length() {
-            let bar = len * self.scale / 2.0;
+            let bar = self.to_frame(len / 2.0);
             let (x0, y) = (MARGIN, self.plot_area().1 + SCALE_BAND / 2.0);
             let tick = 7.0;
             let _ = writeln!(
@@ -767,6 +800,30 @@ pub fn escape(s: &str) -> String {
     out
 }
 
+/// `(a - b) / 2 · 2^k`: from the full difference when it cannot overflow (so subnormal
+/// differences keep their bits), else from the halves.
+fn half_diff(a: f64, b: f64, k: i32) -> f64 {
+    let limit = 2f64.powi(1022);
+    if a.abs() < limit && b.abs() < limit {
+        times_pow2(a - b, k - 1)
+    } else {
+        times_pow2(a / 2.0 - b / 2.0, k)
+    }
+}
+
+/// `x · 2^k`, exact unless the result leaves the normal range (display coordinates only).
+fn times_pow2(mut x: f64, mut k: i32) -> f64 {
+    while k > 1000 {
+        x *= 2f64.powi(1000);
+        k -= 1000;
+    }
+    while k < -1000 {
+        x *= 2f64.powi(-1000);
+        k += 1000;
+    }
+    x * 2f64.powi(k)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -858,6 +915,52 @@ mod tests {
             assert!(x.is_finite() && y.is_finite());
             let svg = fig.finish();
             assert!(!svg.contains("NaN") && !svg.contains("inf"), "{svg}");
+        }
+    }
+
+    /// Issue 19 item 6: subnormal input drew `viewBox="0 0 inf inf"` (the frame's factor
+    /// `FRAME / side` overflowed). Every finite box, subnormal to huge, maps into the frame,
+    /// with a scale bar.
+    #[test]
+    fn subnormal_and_tiny_boxes_draw_finite_figures() {
+        let tiny = f64::from_bits(1); // 2^-1074
+        for side in [
+            tiny,
+            2.0 * tiny,
+            1e-320,
+            1e-310,
+            1e-300,
+            1e-100,
+            1.0,
+            1e100,
+            1e300,
+        ] {
+            let pts = [
+                Point::new(0.0, 0.0),
+                Point::new(side, side),
+                Point::new(side, 0.0),
+            ];
+            let mut fig = Figure::fit(&pts);
+            for p in pts {
+                let (x, y) = fig.map(p);
+                assert!(x.is_finite() && y.is_finite(), "{side:e}");
+            }
+            let far = fig.map(pts[1]).0 - fig.map(pts[0]).0;
+            assert!(
+                far > FRAME / 2.0,
+                "{side:e}: the box spans the frame ({far})"
+            );
+            fig.edges(&pts, [(0u32, 1u32), (1, 2)], &Style::EDGES);
+            // A round length (1, 2 or 5 times a power of ten) exists down to about 1e-307;
+            // below, the bar is left out rather than drawn with a wrong length.
+            if side >= 1e-300 {
+                assert!(fig.scale_bar_length().is_some(), "{side:e}");
+            }
+            let svg = fig.finish();
+            assert!(
+                !svg.contains("NaN") && !svg.contains("inf"),
+                "{side:e}: {svg}"
+            );
         }
     }
 

@@ -130,7 +130,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 .collect();
             names.sort();
             for p in names {
-                files.push((p.display().to_string(), fs::read_to_string(&p)?));
+                files.push((p.display().to_string(), fs::read(&p)?));
             }
         }
         let (rows, errors) = run_files(&files, &config.algos, &mut progress);

@@ -129,9 +129,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .map(|e| e.path())
             .collect();
         names.sort();
-        let files: Vec<(String, String)> = names
+        let files: Vec<(String, Vec<u8>)> = names
             .iter()
-            .map(|p| Ok((p.display().to_string(), std::fs::read_to_string(p)?)))
+            .map(|p| Ok((p.display().to_string(), std::fs::read(p)?)))
             .collect::<Result<_, std::io::Error>>()?;
         let (rows, _) = run_files(&files, &algos, &mut |_, _| {});
         let mut line = String::from("curve-data noisy:");

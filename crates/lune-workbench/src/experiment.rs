@@ -349,22 +349,24 @@ pub fn parse_instance_name(stem: &str) -> (String, f64, f64) {
     (name, eps, noise)
 }
 
-/// Runs every algorithm on PLY instances (path, text); rows carry the file's
+/// Runs every algorithm on PLY instances (path, bytes: ASCII or binary); rows carry the file's
 /// name, eps and noise. Files that do not parse are returned as errors.
 pub fn run_files(
-    files: &[(String, String)],
+    files: &[(String, Vec<u8>)],
     algos: &[Algo],
     progress: &mut dyn FnMut(usize, usize),
 ) -> (Vec<Row>, Vec<String>) {
     let mut rows = Vec::new();
     let mut errors = Vec::new();
-    for (k, (path, text)) in files.iter().enumerate() {
+    for (k, (path, bytes)) in files.iter().enumerate() {
         let stem = std::path::Path::new(path)
             .file_stem()
             .and_then(|s| s.to_str())
             .unwrap_or(path)
             .to_string();
-        match lune_io::ply::read(text) {
+        match lune_io::ply::read_bytes(bytes) {
+            // A file without points is no instance (it gave rows with eps NaN once).
+            Ok(c) if c.points.is_empty() => errors.push(format!("{path}: no points")),
             Ok(c) => {
                 let (name, eps, noise) = parse_instance_name(&stem);
                 let _ = name;
