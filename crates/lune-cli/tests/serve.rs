@@ -1219,3 +1219,48 @@ fn a_points_ref_names_a_kept_point_set() {
         assert_eq!(post(s.addr, "/api/compute", bad).status, 400, "{bad}");
     }
 }
+
+/// Issue 17 item 1: the page's thesis preset (a 120-point blob, three noisy copies per point
+/// within eps/2 f(p), eps 0.2) with no radius typed. With the thesis's rho/2 CRWN kept 321
+/// one-point circles and max degree 4; the default radius filters it into a curve: one
+/// component, every vertex of degree 2 but at most a couple.
+#[test]
+fn the_thesis_preset_is_filtered_into_a_curve_without_a_radius() {
+    let s = Running::start();
+    let preset = post(
+        s.addr,
+        "/api/preset",
+        r#"{"curve": "blob", "n": 120, "seed": 1}"#,
+    )
+    .json();
+    let points = preset["points"].clone();
+    assert_eq!(points.as_array().map(Vec::len), Some(120));
+    let body = serde_json::json!({
+        "points": points, "layers": ["cr"],
+        "noise": {"eps": 0.2, "copies": 3, "seed": 1}, "noisy_layers": ["crwn"]
+    })
+    .to_string();
+    let r = post(s.addr, "/api/compute", &body);
+    assert_eq!(r.status, 200, "{}", String::from_utf8_lossy(&r.body));
+    let v = r.json();
+    let crwn = &v["noisy"]["layers"]["crwn"];
+    let edges = edges_of(&crwn["edges"]);
+    let n = edges.iter().map(|&(a, b)| a.max(b) + 1).max().unwrap_or(0);
+    let mut degree = vec![0usize; n];
+    for &(a, b) in &edges {
+        degree[a] += 1;
+        degree[b] += 1;
+    }
+    let off = degree.iter().filter(|&&d| d != 2).count();
+    assert!(
+        off <= 2,
+        "{off} vertices of degree other than 2: {degree:?}"
+    );
+    assert!(degree.iter().all(|&d| d <= 3));
+    assert!(
+        edges.len() < 200,
+        "the filter keeps {} edges of 360 points",
+        edges.len()
+    );
+    assert!(crwn["radius"].as_f64().is_some_and(|r| r > 0.0), "{crwn}");
+}
