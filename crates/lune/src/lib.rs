@@ -10,7 +10,7 @@
 //! | [`delaunay`] | `lune-delaunay` | [`triangulate`] (Guibas–Stolfi divide and conquer, Bowyer–Watson), [`Voronoi`] |
 //! | [`graphs`] | `lune-graphs` | Gabriel, RNG, β-skeletons, NNG, EMST, Urquhart, SIG, crusts |
 //! | [`reconstruct`] | `lune-reconstruct` | CR and CRWN (Mukhopadhyay & Das), lune's `curve` and `curve-noisy` |
-//! | [`methods`] | `lune-methods` | the method table: every graph and reconstruction by name ([`Spec`]) |
+//! | [`methods`](mod@methods) | `lune-methods` | the method table: every graph and reconstruction by name ([`Spec`]) |
 //! | [`io`] | `lune-io` | point files, PLY, the CLI's JSON, SVG pictures |
 //! | [`workbench`] | `lune-workbench` | curve samplers with ground truth, metrics, the experiment |
 //!
