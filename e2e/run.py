@@ -448,9 +448,12 @@ def issue17(wd, args, plan_text):
     expect(len(set(colours)) == len(colours),
            "every layer has its own colour (%s)" % ", ".join("%s %s" % (l["key"], l["color"]) for l in layers))
     # CR over the RNG (and the Delaunay edges): the deleted edges stay dashed red.
-    wd.js("for (const k of ['delaunay', 'rng', 'cr']) if (!window.lune.state.on.has(k)) window.lune.toggle(k);")
+    # Only those three: another layer's edges (CRWN's new points, Voronoi) may cross them.
+    wd.js("for (const k of [...window.lune.state.on]) if (!['delaunay', 'rng', 'cr'].includes(k)) window.lune.toggle(k);"
+          "for (const k of ['delaunay', 'rng', 'cr']) if (!window.lune.state.on.has(k)) window.lune.toggle(k);")
     wait_idle(wd)
     px = wd.js(DELETED_PIXELS)
+    wd.screenshot(os.path.join(args.out, "cr-over-rng.png"))
     expect(len(px) > 0 and all((r >= 10 or l < 30) and o == 0 for _, _, r, o, l in px),
            "the %d deleted edges are dashed red over the RNG and Delaunay, no blue or dark pixel "
            "in their middle half (red, other pixels, length: %s)" % (
