@@ -325,9 +325,8 @@ impl Triangulation {
 ///     A `lune.Triangulation` (triangles, edges, hull, representative, ...).
 ///
 /// Raises:
-///     lune.Error (a ValueError): a bad row (named), shape or dtype, no
-///     points, or coordinates spanning more binary orders of magnitude than
-///     the exact predicates hold.
+///     lune.Error (a ValueError): a bad row (named), shape or dtype, or no
+///     points. Every finite coordinate is accepted, whatever the span.
 ///
 /// Example:
 ///     >>> t = lune.triangulate([[0, 0], [1, 0], [0, 1], [1, 1]])

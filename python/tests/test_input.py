@@ -83,8 +83,15 @@ BAD = [
     ([[0, 0], [Fraction(1, 3), 0]], "row 1: x = Fraction(1, 3) has no exact float64"),
     ("0 0\n1 1", "a string"),
     ({"x": 1}, "points"),
-    ([[0, 0], [1e-300, 0], [1e300, 1]], "span too many binary orders of magnitude"),
 ]
+
+
+def test_every_finite_span_is_triangulated():
+    # Issue 19 item 1: the predicates are exact on all of float64, so no finite set is
+    # refused (this span was, before).
+    t = lune.triangulate([[0, 0], [1e-300, 0], [1e300, 1]])
+    assert t.triangles.shape == (1, 3)
+    assert lune.graph([[0, 0], [1e-300, 0], [1e300, 1], [5e-324, 1e308]], "rng").edges.shape[0] >= 3
 
 
 @pytest.mark.parametrize("pts,message", BAD, ids=[m for _, m in BAD])
