@@ -297,8 +297,31 @@ pub fn line_of_point(bytes: &[u8], index: usize) -> Option<usize> {
 
 /// Whitespace between numbers: ASCII space, tab, vertical tab, form feed.
 #[inline]
-fn is_blank(b: u8) -> bool {
+/// A blank of the contract: space, tab, vertical tab, form feed.
+pub(crate) fn is_blank(b: u8) -> bool {
     matches!(b, b' ' | b'\t' | b'\x0B' | b'\x0C')
+}
+
+/// Skips the separator at `b[*i..]` (blanks and at most one comma, the contract's rule, also
+/// used by the table reader of `formats`); `Ok(true)` at the end of the line.
+///
+/// # Errors
+/// Two commas in a row, or a comma after the last field.
+pub(crate) fn skip_separator(b: &[u8], i: &mut usize, line: usize) -> Result<bool, InputError> {
+    let mut commas = 0usize;
+    while *i < b.len() && (is_blank(b[*i]) || b[*i] == b',') {
+        if b[*i] == b',' {
+            commas += 1;
+            if commas == 2 {
+                return Err(InputError::EmptySeparator { line });
+            }
+        }
+        *i += 1;
+    }
+    if *i == b.len() && commas > 0 {
+        return Err(InputError::TrailingComma { line });
+    }
+    Ok(*i == b.len())
 }
 
 /// Parses one physical line (its line end removed): `Ok(None)` for a blank or comment line.
@@ -341,20 +364,7 @@ pub fn parse_line(content: &str, line: usize) -> Result<Option<Point>, InputErro
         }
         count += 1;
         // A separator: blanks, at most one comma, blanks.
-        let mut commas = 0usize;
-        while i < b.len() && (is_blank(b[i]) || b[i] == b',') {
-            if b[i] == b',' {
-                commas += 1;
-                if commas == 2 {
-                    return Err(InputError::EmptySeparator { line });
-                }
-            }
-            i += 1;
-        }
-        if i == b.len() {
-            if commas > 0 {
-                return Err(InputError::TrailingComma { line });
-            }
+        if skip_separator(b, &mut i, line)? {
             break;
         }
     }

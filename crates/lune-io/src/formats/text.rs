@@ -13,7 +13,7 @@ use std::borrow::Cow;
 use lune_predicates::Point;
 
 use super::{Column, Columns, FormatError};
-use crate::points::{parse_number, parse_point_lines, InputError};
+use crate::points::{is_blank, parse_number, parse_point_lines, skip_separator, InputError};
 
 /// The points of a text file, and whether the contract's parser read the bytes as given.
 pub(super) struct Text {
@@ -22,10 +22,6 @@ pub(super) struct Text {
 }
 
 /// Whitespace between fields: ASCII space, tab, vertical tab, form feed (the contract's).
-fn is_blank(b: u8) -> bool {
-    matches!(b, b' ' | b'\t' | b'\x0B' | b'\x0C')
-}
-
 /// The fields of one line's body (comment removed) by the contract's separator rules:
 /// whitespace and/or one comma; a comma before the first or after the last field, or two
 /// commas in a row, are errors. An empty body gives no field.
@@ -48,20 +44,7 @@ fn split_fields(body: &str, line: usize) -> Result<Vec<&str>, InputError> {
             i += 1;
         }
         fields.push(&body[start..i]);
-        let mut commas = 0;
-        while i < b.len() && (is_blank(b[i]) || b[i] == b',') {
-            if b[i] == b',' {
-                commas += 1;
-                if commas == 2 {
-                    return Err(InputError::EmptySeparator { line });
-                }
-            }
-            i += 1;
-        }
-        if i == b.len() {
-            if commas > 0 {
-                return Err(InputError::TrailingComma { line });
-            }
+        if skip_separator(b, &mut i, line)? {
             return Ok(fields);
         }
     }
