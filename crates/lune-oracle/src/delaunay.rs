@@ -13,8 +13,17 @@
 //! * [`hull_points`]: the points on the boundary of the convex hull
 //!   (collinear boundary points included). O(n³).
 
-use crate::predicates::{in_circle_perturbed, in_circle_q, orient_q, point_q, sign, PointQ};
+use crate::predicates::{
+    in_circle_perturbed, in_circle_z, orient_z, point_q, points_z, PointQ, PointZ,
+};
 use core::cmp::Ordering;
+use num_bigint::BigInt;
+use num_traits::Zero;
+
+/// The sign of an integer as an [`Ordering`] against zero.
+fn sign_z(x: &BigInt) -> Ordering {
+    x.cmp(&BigInt::zero())
+}
 
 /// An undirected edge `(i, j)` with `i < j`, over input indices.
 pub type Edge = (usize, usize);
@@ -53,16 +62,16 @@ pub fn empty_circle_violations(
     points: &[[f64; 2]],
     triangles: &[[usize; 3]],
 ) -> Vec<([usize; 3], usize)> {
-    let q: Vec<PointQ> = points.iter().map(|&p| point_q(p)).collect();
+    let q: Vec<PointZ> = points_z(points);
     let mut out = Vec::new();
     for &t in triangles {
         let [a, b, c] = t;
-        if sign(&orient_q(&q[a], &q[b], &q[c])) != Ordering::Greater {
+        if sign_z(&orient_z(&q[a], &q[b], &q[c])) != Ordering::Greater {
             out.push((t, usize::MAX));
             continue;
         }
         for (i, p) in q.iter().enumerate() {
-            if sign(&in_circle_q(&q[a], &q[b], &q[c], p)) == Ordering::Greater {
+            if sign_z(&in_circle_z(&q[a], &q[b], &q[c], p)) == Ordering::Greater {
                 out.push((t, i));
             }
         }
@@ -78,13 +87,13 @@ pub fn empty_circle_violations(
 /// ([`normalise_triangle`]) and sorted.
 pub fn perturbed_delaunay_triangles(points: &[[f64; 2]]) -> Vec<[usize; 3]> {
     let (_, d) = first_occurrences(points);
-    let q: Vec<PointQ> = points.iter().map(|&p| point_q(p)).collect();
+    let q: Vec<PointZ> = points_z(points);
     let mut out = Vec::new();
     for x in 0..d.len() {
         for y in x + 1..d.len() {
             for z in y + 1..d.len() {
                 let (a, mut b, mut c) = (d[x], d[y], d[z]);
-                match sign(&orient_q(&q[a], &q[b], &q[c])) {
+                match sign_z(&orient_z(&q[a], &q[b], &q[c])) {
                     Ordering::Equal => continue,
                     Ordering::Less => core::mem::swap(&mut b, &mut c),
                     Ordering::Greater => {}
@@ -94,7 +103,7 @@ pub fn perturbed_delaunay_triangles(points: &[[f64; 2]]) -> Vec<[usize; 3]> {
                     if p == a || p == b || p == c {
                         return true;
                     }
-                    match sign(&in_circle_q(&q[a], &q[b], &q[c], &q[p])) {
+                    match sign_z(&in_circle_z(&q[a], &q[b], &q[c], &q[p])) {
                         Ordering::Equal => {
                             in_circle_perturbed(points[a], points[b], points[c], points[p])
                                 != Ordering::Greater
@@ -159,7 +168,7 @@ pub fn sorted_path(points: &[[f64; 2]]) -> Vec<Edge> {
 /// or left of the line `p → q`. With one distinct point, that point.
 pub fn hull_points(points: &[[f64; 2]]) -> Vec<usize> {
     let (_, d) = first_occurrences(points);
-    let q: Vec<PointQ> = points.iter().map(|&p| point_q(p)).collect();
+    let q: Vec<PointZ> = points_z(points);
     if d.len() <= 1 {
         return d;
     }
@@ -170,7 +179,7 @@ pub fn hull_points(points: &[[f64; 2]]) -> Vec<usize> {
             d.iter().any(|&r| {
                 r != p
                     && d.iter()
-                        .all(|&s| sign(&orient_q(&q[p], &q[r], &q[s])) != Ordering::Less)
+                        .all(|&s| sign_z(&orient_z(&q[p], &q[r], &q[s])) != Ordering::Less)
             })
         })
         .collect();

@@ -44,6 +44,71 @@ pub fn to_rational(x: f64) -> BigRational {
     }
 }
 
+/// The form `m · 2^e` of a finite `f64`, `m` an odd integer or zero.
+fn dyadic(x: f64) -> (BigInt, i32) {
+    assert!(x.is_finite(), "dyadic: {x} is not finite");
+    let bits = x.to_bits();
+    let exp = ((bits >> 52) & 0x7ff) as i32;
+    let man = bits & ((1u64 << 52) - 1);
+    let (m, e) = if exp == 0 {
+        (man, -1074)
+    } else {
+        (man | (1u64 << 52), exp - 1075)
+    };
+    // Odd mantissa (zero as 0 · 2^0), so that the exponent is the true one.
+    let (m, e) = if m == 0 {
+        (0, 0)
+    } else {
+        (m >> m.trailing_zeros(), e + m.trailing_zeros() as i32)
+    };
+    let m = BigInt::from(m);
+    (if bits >> 63 == 1 { -m } else { m }, e)
+}
+
+/// A point in exact integers: a point set scaled by one common power of two.
+pub type PointZ = (BigInt, BigInt);
+
+/// A whole point set as integers: every coordinate times `2^k`, with the
+/// smallest `k ≥ 0` that makes them all integers (every finite `f64` is an
+/// integer multiple of `2^-1074`). The scaling is positive and common to all
+/// points, so the signs of [`orient_z`] and [`in_circle_z`] are those of
+/// [`orient_q`] and [`in_circle_q`]; integers need no gcd, which makes the
+/// O(n⁴) oracles fast on sets that mix every binade.
+pub fn points_z(points: &[[f64; 2]]) -> Vec<PointZ> {
+    let d: Vec<[(BigInt, i32); 2]> = points
+        .iter()
+        .map(|p| [dyadic(p[0]), dyadic(p[1])])
+        .collect();
+    let k = d
+        .iter()
+        .flatten()
+        .map(|&(_, e)| -e)
+        .max()
+        .unwrap_or(0)
+        .max(0);
+    let int = |(m, e): &(BigInt, i32)| m << (e + k) as usize;
+    d.iter().map(|[x, y]| (int(x), int(y))).collect()
+}
+
+/// [`orient_q`] on integer points.
+pub fn orient_z(a: &PointZ, b: &PointZ, c: &PointZ) -> BigInt {
+    (&b.0 - &a.0) * (&c.1 - &a.1) - (&b.1 - &a.1) * (&c.0 - &a.0)
+}
+
+/// [`in_circle_q`] on integer points.
+pub fn in_circle_z(a: &PointZ, b: &PointZ, c: &PointZ, d: &PointZ) -> BigInt {
+    let row = |p: &PointZ| {
+        let x = &p.0 - &d.0;
+        let y = &p.1 - &d.1;
+        let l = &x * &x + &y * &y;
+        (x, y, l)
+    };
+    let (ax, ay, al) = row(a);
+    let (bx, by, bl) = row(b);
+    let (cx, cy, cl) = row(c);
+    &ax * (&by * &cl - &bl * &cy) - &ay * (&bx * &cl - &bl * &cx) + &al * (&bx * &cy - &by * &cx)
+}
+
 /// A point `[x, y]` as an exact rational pair.
 pub fn point_q(p: [f64; 2]) -> PointQ {
     (to_rational(p[0]), to_rational(p[1]))
@@ -352,6 +417,52 @@ pub fn compare_distance_to(c: [f64; 2], r: f64, x: [f64; 2]) -> Ordering {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The integer forms give the signs of the rational ones: a fixed set
+    /// mixing every binade (subnormals, `f64::MAX`, negative zero, ties).
+    #[test]
+    fn integer_forms_have_the_rational_signs() {
+        let c = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            0.5,
+            3.0,
+            0.1,
+            f64::from_bits(1),
+            -f64::from_bits(3),
+            1e-200,
+            -1e200,
+            f64::MAX,
+            -f64::MAX,
+        ];
+        let pts: Vec<[f64; 2]> = (0..c.len() * c.len())
+            .map(|i| [c[i % c.len()], c[(i * 7 + 3) % c.len()]])
+            .step_by(5)
+            .collect();
+        let z = points_z(&pts);
+        let q: Vec<PointQ> = pts.iter().map(|&p| point_q(p)).collect();
+        let zs = |x: &BigInt| x.cmp(&BigInt::zero());
+        let n = pts.len();
+        for i in 0..n {
+            for j in 0..n {
+                let (a, b, cc, d) = (i, j, (i + j + 1) % n, (i * 3 + j * 5 + 2) % n);
+                assert_eq!(
+                    zs(&orient_z(&z[a], &z[b], &z[cc])),
+                    sign(&orient_q(&q[a], &q[b], &q[cc]))
+                );
+                assert_eq!(
+                    zs(&in_circle_z(&z[a], &z[b], &z[cc], &z[d])),
+                    sign(&in_circle_q(&q[a], &q[b], &q[cc], &q[d]))
+                );
+            }
+        }
+        assert_eq!(
+            points_z(&[[0.5, 3.0]]),
+            vec![(BigInt::one(), BigInt::from(6))]
+        );
+    }
 
     #[test]
     fn to_rational_is_exact() {
