@@ -14,7 +14,8 @@
 //!   experiment reports a failure as a failed row with the reason
 //!   ([`Row::failure`](crate::experiment::Row::failure)); it never stops the run.
 //!
-//! The numbers are read with Rust's `f64` parser; nothing is decided by floating point here.
+//! The `x y` lines are written and read by `lune-io`'s point-line functions (the input
+//! contract's grammar, shortest round-trip form); nothing is decided by floating point here.
 
 use std::io::{Read, Write};
 use std::process::{Command, Stdio};
@@ -81,8 +82,9 @@ impl External {
     pub fn run(&self, pts: &[Point]) -> Result<ExternalOutput, String> {
         static COUNTER: AtomicU64 = AtomicU64::new(0);
         let mut input = String::with_capacity(pts.len() * 40);
-        for p in pts {
-            input.push_str(&format!("{} {}\n", p.x, p.y));
+        for &p in pts {
+            input.push_str(&lune_io::points::format_point(p));
+            input.push('\n');
         }
         let path = std::env::temp_dir().join(format!(
             "lune-external-{}-{}.xy",
@@ -211,12 +213,10 @@ pub fn parse_output(text: &str, n: usize) -> Result<ExternalOutput, String> {
                 let (k, l) = lines
                     .next()
                     .ok_or_else(|| format!("output: {m} points announced, {} given", p.len()))?;
-                let mut f = l.split_whitespace().map(str::parse::<f64>);
-                match (f.next(), f.next(), f.next()) {
-                    (Some(Ok(x)), Some(Ok(y)), None) if x.is_finite() && y.is_finite() => {
-                        p.push(Point::new(x, y));
-                    }
-                    _ => return Err(format!("output line {k}: `{l}`: expected `x y`")),
+                match lune_io::points::parse_line(l, k) {
+                    Ok(Some(q)) => p.push(q),
+                    Ok(None) => return Err(format!("output line {k}: `{l}`: expected `x y`")),
+                    Err(e) => return Err(format!("output line {k}: `{l}`: expected `x y`: {e}")),
                 }
             }
             points = Some(p);
