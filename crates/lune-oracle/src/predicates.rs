@@ -13,6 +13,7 @@
 //! `docs/predicates.md`.
 
 use core::cmp::Ordering;
+use core::ops::{Add, Mul, Sub};
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
@@ -92,21 +93,12 @@ pub fn points_z(points: &[[f64; 2]]) -> Vec<PointZ> {
 
 /// [`orient_q`] on integer points.
 pub fn orient_z(a: &PointZ, b: &PointZ, c: &PointZ) -> BigInt {
-    (&b.0 - &a.0) * (&c.1 - &a.1) - (&b.1 - &a.1) * (&c.0 - &a.0)
+    orient_det(a, b, c)
 }
 
 /// [`in_circle_q`] on integer points.
 pub fn in_circle_z(a: &PointZ, b: &PointZ, c: &PointZ, d: &PointZ) -> BigInt {
-    let row = |p: &PointZ| {
-        let x = &p.0 - &d.0;
-        let y = &p.1 - &d.1;
-        let l = &x * &x + &y * &y;
-        (x, y, l)
-    };
-    let (ax, ay, al) = row(a);
-    let (bx, by, bl) = row(b);
-    let (cx, cy, cl) = row(c);
-    &ax * (&by * &cl - &bl * &cy) - &ay * (&bx * &cl - &bl * &cx) + &al * (&bx * &cy - &by * &cx)
+    in_circle_det(a, b, c, d)
 }
 
 /// A point `[x, y]` as an exact rational pair.
@@ -139,7 +131,34 @@ pub fn dot_q(o: &PointQ, a: &PointQ, b: &PointQ) -> BigRational {
 
 /// Twice the signed area of `a, b, c` (positive when counter-clockwise).
 pub fn orient_q(a: &PointQ, b: &PointQ, c: &PointQ) -> BigRational {
+    orient_det(a, b, c)
+}
+
+/// The exact ring operations of the determinants: [`BigRational`] and [`BigInt`] have them.
+trait Ring: Sized + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> {}
+impl<T: Add<Output = T> + Sub<Output = T> + Mul<Output = T>> Ring for T {}
+
+fn orient_det<T: Ring>(a: &(T, T), b: &(T, T), c: &(T, T)) -> T
+where
+    for<'x> &'x T: Sub<&'x T, Output = T>,
+{
     (&b.0 - &a.0) * (&c.1 - &a.1) - (&b.1 - &a.1) * (&c.0 - &a.0)
+}
+
+fn in_circle_det<T: Ring>(a: &(T, T), b: &(T, T), c: &(T, T), d: &(T, T)) -> T
+where
+    for<'x> &'x T: Sub<&'x T, Output = T> + Mul<&'x T, Output = T>,
+{
+    let row = |p: &(T, T)| {
+        let x = &p.0 - &d.0;
+        let y = &p.1 - &d.1;
+        let l = &x * &x + &y * &y;
+        (x, y, l)
+    };
+    let (ax, ay, al) = row(a);
+    let (bx, by, bl) = row(b);
+    let (cx, cy, cl) = row(c);
+    ax * (&by * &cl - &bl * &cy) - ay * (&bx * &cl - &bl * &cx) + al * (&bx * &cy - &by * &cx)
 }
 
 /// Sign of `orient2d(a, b, c)`: `Greater` = counter-clockwise.
@@ -149,16 +168,7 @@ pub fn orient2d(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> Ordering {
 
 /// The in-circle determinant `det[[x, y, x² + y², 1]]` over the rows `a, b, c, d`.
 pub fn in_circle_q(a: &PointQ, b: &PointQ, c: &PointQ, d: &PointQ) -> BigRational {
-    let row = |p: &PointQ| {
-        let x = &p.0 - &d.0;
-        let y = &p.1 - &d.1;
-        let l = &x * &x + &y * &y;
-        (x, y, l)
-    };
-    let (ax, ay, al) = row(a);
-    let (bx, by, bl) = row(b);
-    let (cx, cy, cl) = row(c);
-    &ax * (&by * &cl - &bl * &cy) - &ay * (&bx * &cl - &bl * &cx) + &al * (&bx * &cy - &by * &cx)
+    in_circle_det(a, b, c, d)
 }
 
 /// Sign of `in_circle(a, b, c, d)`: `Greater` = `d` inside the circle of a ccw `a, b, c`.
