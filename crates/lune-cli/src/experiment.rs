@@ -1,13 +1,13 @@
 //! `lune experiment`: the reconstruction experiment of `docs/reconstruction.md`
 //! (`lune_workbench::experiment`), with a progress bar.
 //!
-//! Three parts, each scored by `lune_workbench::metrics` (success = exact match of the edge
+//! Its parts, each scored by `lune_workbench::metrics` (success = exact match of the edge
 //! set for algorithms on the input points; topological success for CRWN, see the library):
 //! 1. the synthetic sweep: shapes × `--eps` × `--noise` × algorithms × `--seeds` seeds
 //!    (adaptive samples with jitter 0.3; noise along the normal, one point per sample) →
 //!    `synthetic.csv`, `synthetic.md`, `synthetic.svg` (exact-match rate against eps, one small
 //!    plot per method on the input points) and `synthetic-topological.svg` (the same for the
-//!    methods scored topologically);
+//!    methods scored topologically; skipped with `--eps none`);
 //! 2. the noisy sweep: the same shapes at `--noisy-eps` with each `--noisy` level → `noisy.csv`,
 //!    `noisy.md`, `noisy.svg`, `noisy-topological.svg` (against the noise level; skipped with
 //!    `--noisy none`);
@@ -24,7 +24,10 @@
 //!    `shared/curve-data/with-truth` (as found when lune was built, then beside the
 //!    executable's `target/`); when none does, stderr says that the part is skipped and
 //!    what was tried. `--data none` skips it (and says so);
-//! 6. `noisy-summary.md`: median Hausdorff / diagonal, median components and the instances more
+//! 6. with `--heldout tuning|test`: the held-out families of issue 20 (`lune_workbench::heldout`)
+//!    in that half, restricted to `--heldout-families` → `heldout-HALF.csv`, `heldout-HALF.md`
+//!    (one table per family; `[ends right]` counts for open truths);
+//! 7. `noisy-summary.md`: median Hausdorff / diagonal, median components and the instances more
 //!    than 10% worse than `crwn-finite`, for the noisy parts (`experiment::noisy_summary`).
 //!
 //! The tables are printed on stdout, nothing else. On stderr: the progress of each part (a bar
@@ -44,6 +47,7 @@ use lune_workbench::experiment::{
     charts, csv, markdown_table, noisy_summary, parse_algo, run_files, run_synthetic, Algo, Config,
     External, Row,
 };
+use lune_workbench::heldout::{self, Half, FAMILIES};
 use lune_workbench::{NoiseKind, Shape};
 
 /// The reference algorithm of `noisy-summary.md`'s "worse" counts.
@@ -71,6 +75,7 @@ WHAT IT WRITES (into --out)
   thesis-noise.csv .md                      shapes at --noisy-eps, --per-sample points in a disk
   curve-data.csv .md .svg -topological.svg  every .ply under --data
   noisy-summary.md                          medians and worse-than-crwn counts, noisy parts
+  heldout-HALF.csv .md                      with --heldout tuning|test: the held-out families
   Tables: success rate, mean F1 (outputs on the input points only), median Hausdorff /
   diagonal. Charts: one small plot per method; X.svg exact match, X-topological.svg the
   methods scored topologically (new points, or no edge truth).
@@ -92,6 +97,14 @@ EXAMPLES
   lune experiment --shapes blob,rose --algos cr-finite,crust --eps 0.1,0.3,0.5
   lune experiment --algos crust --external 'nng=lune graph nng - --format edges'
 
+HELD-OUT FAMILIES (--heldout tuning|test, --heldout-families LIST; issue 20)
+  smooth arc spiral star noisy multi density crossing t-junction, each split into a tuning
+  half (seeds 0-7, its shape parameters) and a test half (seeds 1000-1007, other
+  parameters): choose a method's constants on the tuning half, run the test half to report.
+  Tables: successes per level; [ends right] for open truths. docs/reconstruction.md
+  lune experiment --out held --heldout tuning --heldout-families arc,star \
+    --algos crust,curve,curve-closing --noisy none --corners none --thesis-noise none --data none
+
 EXTERNAL METHODS (--external NAME=COMMAND, run by sh -c, --external-timeout seconds)
   in: `x y` lines on stdin, and the same in the file $LUNE_POINTS
   out: `i j` lines (edges on the input points), or `points N`, N `x y` lines, then edges on
@@ -106,7 +119,7 @@ pub struct ExperimentArgs {
     /// Seeds per cell.
     #[arg(long, default_value_t = 5)]
     pub seeds: u64,
-    /// Sampling eps values of the synthetic sweep (comma-separated).
+    /// Sampling eps values of the synthetic sweep (comma-separated), or `none`.
     #[arg(long, default_value = "0.1,0.2,0.3,0.4,0.5,0.7")]
     pub eps: String,
     /// Noise levels of the synthetic sweep (multiples of the local feature size).
@@ -149,6 +162,45 @@ pub struct ExperimentArgs {
     /// counts as a failure).
     #[arg(long, default_value_t = 60.0)]
     pub external_timeout: f64,
+    /// The held-out families (issue 20) of one half, `tuning` or `test`, or `none`: every
+    /// method on the families the methods were not tuned on → `heldout-HALF.csv`, `.md`.
+    #[arg(long, default_value = "none", value_name = "tuning|test|none")]
+    pub heldout: String,
+    /// The held-out families to run (comma-separated; default: all of them, listed below).
+    #[arg(long, value_name = "FAMILIES")]
+    pub heldout_families: Option<String>,
+}
+
+/// `--heldout` and `--heldout-families`, validated: the half and the families (empty = all).
+fn heldout_part(args: &ExperimentArgs) -> Result<Option<(Half, Vec<&'static str>)>, CliError> {
+    let half = match args.heldout.as_str() {
+        "none" => {
+            if args.heldout_families.is_some() {
+                return Err(usage("--heldout-families needs --heldout tuning|test"));
+            }
+            return Ok(None);
+        }
+        "tuning" | "tune" => Half::Tuning,
+        "test" => Half::Test,
+        other => {
+            return Err(usage(format!(
+                "--heldout: `{other}` is not one of tuning, test, none"
+            )))
+        }
+    };
+    let mut families = Vec::new();
+    if let Some(list) = &args.heldout_families {
+        for f in list.split(',').map(str::trim) {
+            let name = FAMILIES.iter().find(|&&k| k == f).ok_or_else(|| {
+                usage(format!(
+                    "--heldout-families: unknown family `{f}` (known: {})",
+                    FAMILIES.join(", ")
+                ))
+            })?;
+            families.push(*name);
+        }
+    }
+    Ok(Some((half, families)))
 }
 
 fn usage(m: impl std::fmt::Display) -> CliError {
@@ -179,7 +231,11 @@ pub fn config(args: &ExperimentArgs) -> Result<Config, CliError> {
         return Err(usage("--seeds: need 1 to 10000"));
     }
     c.seeds = args.seeds;
-    c.eps = numbers("--eps", &args.eps, 0.0)?;
+    c.eps = if args.eps == "none" {
+        Vec::new()
+    } else {
+        numbers("--eps", &args.eps, 0.0)?
+    };
     if c.eps.iter().any(|&e| e <= 0.0 || e >= 2.0) {
         return Err(usage("--eps: every value in (0, 2)"));
     }
@@ -484,6 +540,7 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
     if !(1..=100).contains(&args.per_sample) {
         return Err(usage("--per-sample: need 1 to 100"));
     }
+    let held_part = heldout_part(args)?;
     let env = std::env::var(DATA_ENV).ok();
     let data = match data_source(
         args.data.as_deref(),
@@ -536,15 +593,18 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
         "Median Hausdorff distance / bbox diagonal (H), median output components (comp), and\n\
          instances more than 10% worse than crwn-finite (worse), per noise level.\n\n",
     );
-    let rows = run_bar(args.quiet, "synthetic", |p| run_synthetic(&config, p)).map_err(usage)?;
-    let table = write_set(
-        &args.out,
-        "synthetic",
-        &rows,
-        Some("Synthetic smooth curves"),
-        &mut written,
-    )?;
-    report += &format!("## synthetic ({} runs)\n\n{table}\n", rows.len());
+    if !config.eps.is_empty() {
+        let rows =
+            run_bar(args.quiet, "synthetic", |p| run_synthetic(&config, p)).map_err(usage)?;
+        let table = write_set(
+            &args.out,
+            "synthetic",
+            &rows,
+            Some("Synthetic smooth curves"),
+            &mut written,
+        )?;
+        report += &format!("## synthetic ({} runs)\n\n{table}\n", rows.len());
+    }
 
     if !noisy_levels.is_empty() {
         let noisy = Config {
@@ -602,6 +662,25 @@ pub fn run(args: &ExperimentArgs) -> Result<(), CliError> {
             args.per_sample
         );
         summary += &noisy_summary(&rows, REFERENCE);
+    }
+
+    if let Some((half, families)) = held_part {
+        let all = run_bar(args.quiet, "held-out samples", |p| {
+            heldout::instances(half, &families, p)
+        })
+        .map_err(usage)?;
+        let held = run_bar(args.quiet, "held-out", |p| {
+            heldout::run_instances(half, &all, &config.algos, p)
+        });
+        let rows: Vec<Row> = held.iter().map(|r| r.row.clone()).collect();
+        let stem = format!("heldout-{}", half.name());
+        write(&args.out, &format!("{stem}.csv"), &csv(&rows))?;
+        written.push(format!("{stem}.csv"));
+        warn_failures(&stem, &rows);
+        let table = heldout::report(&held);
+        write(&args.out, &format!("{stem}.md"), &table)?;
+        written.push(format!("{stem}.md"));
+        report += &format!("## {stem} ({} runs)\n\n{table}\n", rows.len());
     }
 
     if !files.is_empty() {

@@ -889,3 +889,73 @@ fn experiment_runs_external_commands_and_reports_their_failures() {
         assert!(o.stdout.is_empty());
     }
 }
+
+/// Issue 20 deliver 2: `--heldout tuning|test` runs the held-out families of one half
+/// (`--heldout-families` picks some), writes `heldout-HALF.csv` and `.md`, prints the tables;
+/// `--eps none` skips the synthetic sweep; bad values are usage errors.
+#[test]
+fn experiment_runs_the_heldout_families_of_one_half() {
+    let d = dir("experiment-heldout");
+    let out = d.join("out");
+    let run = |half: &str| {
+        let o = lune_in(
+            &d,
+            &[
+                "experiment",
+                "--out",
+                path(&out),
+                "--eps",
+                "none",
+                "--heldout",
+                half,
+                "--heldout-families",
+                "t-junction",
+                "--algos",
+                "crust,curve",
+                "--noisy",
+                "none",
+                "--corners",
+                "none",
+                "--thesis-noise",
+                "none",
+                "--data",
+                "none",
+                "--quiet",
+            ],
+        );
+        ok(&o)
+    };
+    for (half, seeds) in [("tuning", 0..1000u64), ("test", 1000..2000)] {
+        let table = run(half);
+        let csv = std::fs::read_to_string(out.join(format!("heldout-{half}.csv"))).unwrap();
+        let md = std::fs::read_to_string(out.join(format!("heldout-{half}.md"))).unwrap();
+        let rows: Vec<&str> = csv.lines().skip(1).collect();
+        // 2 seeds x 2 stem angles x 3 spacings, two methods.
+        assert_eq!(rows.len(), 24, "{csv}");
+        for r in &rows {
+            let f: Vec<&str> = r.split(',').collect();
+            assert!(f[0].starts_with("t-junction "), "{r}");
+            assert!(seeds.contains(&f[3].parse::<u64>().unwrap()), "{r}");
+            assert!(f[4] == "crust" || f[4] == "curve", "{r}");
+        }
+        assert!(md.contains(&format!("**t-junction** ({half} half")), "{md}");
+        assert!(table.contains(md.trim()), "stdout prints the table");
+        assert!(
+            !out.join("synthetic.csv").exists(),
+            "--eps none skips the sweep"
+        );
+    }
+    for bad in [
+        &["experiment", "--heldout", "train"][..],
+        &["experiment", "--heldout-families", "arc"],
+        &[
+            "experiment",
+            "--heldout",
+            "test",
+            "--heldout-families",
+            "arc,nope",
+        ],
+    ] {
+        expect_usage_error(bad);
+    }
+}

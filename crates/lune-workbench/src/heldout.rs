@@ -561,15 +561,42 @@ pub fn run(
     algos: &[Algo],
     progress: &mut dyn FnMut(usize, usize),
 ) -> Result<Vec<HeldRow>, SampleError> {
+    let all = instances(half, families, &mut |_, _| {})?;
+    Ok(run_instances(half, &all, algos, progress))
+}
+
+/// Every instance of the named families (all of [`FAMILIES`] when empty) in one half;
+/// `progress(done, total)` after each family (making the samples of a family estimates its
+/// local feature size, which takes a while).
+///
+/// # Errors
+/// An unknown family.
+pub fn instances(
+    half: Half,
+    families: &[&str],
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<Vec<Instance>, SampleError> {
     let names: Vec<&str> = if families.is_empty() {
         FAMILIES.to_vec()
     } else {
         families.to_vec()
     };
     let mut all = Vec::new();
-    for f in names {
+    for (k, f) in names.iter().enumerate() {
         all.extend(family(f, half)?);
+        progress(k + 1, names.len());
     }
+    Ok(all)
+}
+
+/// Runs every algorithm on each of `all` (instances of `half`); `progress(done, total)` after
+/// each instance.
+pub fn run_instances(
+    half: Half,
+    all: &[Instance],
+    algos: &[Algo],
+    progress: &mut dyn FnMut(usize, usize),
+) -> Vec<HeldRow> {
     let mut out = Vec::new();
     for (k, inst) in all.iter().enumerate() {
         let s = &inst.sample;
@@ -603,7 +630,7 @@ pub fn run(
         }
         progress(k + 1, all.len());
     }
-    Ok(out)
+    out
 }
 
 /// A markdown table per family: one line per level (eps, or noise for `noisy`), one column
