@@ -632,30 +632,12 @@ impl Prepared {
         let (lo, hi) = bbox(all.iter().map(|a| a.0));
         let diag = (hi.x - lo.x).hypot(hi.y - lo.y).max(f64::MIN_POSITIVE);
         let pts: Vec<Point> = all.iter().map(|a| a.0).collect();
-        let grid = Grid::new(&pts);
+        let tree = BoxTree::new(&pts);
         let mut centres = Vec::with_capacity(2 * all.len());
         for (i, &(x, n)) in all.iter().enumerate() {
             for sign in [1.0, -1.0] {
                 let (nx, ny) = (sign * n.0, sign * n.1);
-                // Only points within 2r can give a ball radius below r: search
-                // growing squares until the radius found is below half of it.
-                let mut reach = 8.0 * grid.cell;
-                let r = loop {
-                    let mut r = f64::INFINITY;
-                    grid.visit_square(x, reach, |j| {
-                        let y = pts[j];
-                        let (dx, dy) = (y.x - x.x, y.y - x.y);
-                        let d2 = dx * dx + dy * dy;
-                        let dn = dx * nx + dy * ny;
-                        if j != i && d2 > 0.0 && dn > 1e-12 * d2.sqrt() {
-                            r = r.min(d2 / (2.0 * dn));
-                        }
-                    });
-                    if 2.0 * r <= reach || reach >= diag {
-                        break r;
-                    }
-                    reach *= 2.0;
-                };
+                let r = tree.ball_radius(&pts, i, (nx, ny), diag);
                 if r < 10.0 * diag {
                     centres.push(Point::new(x.x + r * nx, x.y + r * ny));
                 }
@@ -1082,6 +1064,125 @@ pub(crate) fn bbox(pts: impl Iterator<Item = Point>) -> (Point, Point) {
     (lo, hi)
 }
 
+/// A 2-d tree over points whose nodes know their bounding boxes, for the medial-ball search of
+/// the local feature size estimate (`f64` constructions for a sampler, never topology).
+struct BoxTree {
+    /// Point indices; each node owns a contiguous range.
+    order: Vec<usize>,
+    nodes: Vec<BoxNode>,
+}
+
+struct BoxNode {
+    lo: Point,
+    hi: Point,
+    range: (usize, usize),
+    /// The two children, or none for a leaf.
+    kids: Option<(usize, usize)>,
+}
+
+impl BoxTree {
+    const LEAF: usize = 8;
+
+    /// O(n log n): median splits across the longer side of each box.
+    fn new(pts: &[Point]) -> BoxTree {
+        let mut t = BoxTree {
+            order: (0..pts.len()).collect(),
+            nodes: Vec::with_capacity(2 * pts.len() / Self::LEAF + 2),
+        };
+        if !pts.is_empty() {
+            t.build(pts, 0, pts.len());
+        }
+        t
+    }
+
+    fn build(&mut self, pts: &[Point], a: usize, b: usize) -> usize {
+        let (lo, hi) = bbox(self.order[a..b].iter().map(|&i| pts[i]));
+        let k = self.nodes.len();
+        self.nodes.push(BoxNode {
+            lo,
+            hi,
+            range: (a, b),
+            kids: None,
+        });
+        if b - a > Self::LEAF {
+            let m = a + (b - a) / 2;
+            let by_x = hi.x - lo.x >= hi.y - lo.y;
+            self.order[a..b].select_nth_unstable_by(m - a, |&i, &j| {
+                let (p, q) = (pts[i], pts[j]);
+                if by_x {
+                    p.x.total_cmp(&q.x)
+                } else {
+                    p.y.total_cmp(&q.y)
+                }
+            });
+            let l = self.build(pts, a, m);
+            let r = self.build(pts, m, b);
+            self.nodes[k].kids = Some((l, r));
+        }
+        k
+    }
+
+    /// The radius of the largest ball touching `pts[i]` on the side `n` (a unit vector) that
+    /// holds no point: the least `|d|² / (2 d·n)` over the points `i + d` with
+    /// `d·n > 10⁻¹² |d|`, infinite if there is none. A box is skipped when no point of it can
+    /// qualify (every corner at least `10⁻⁹ ·` the span behind the tangent, far beyond the
+    /// rounding of `d·n`) or when it cannot improve the least value found (a value is at least
+    /// half the distance, and at least the squared distance over twice the box's largest
+    /// `d·n`; both bounds are taken `10⁻⁹` low against rounding). So the value is the minimum
+    /// over all points, as a full scan would find it: O(n log n) typically, O(n) per point on
+    /// a circle, whose medial ball touches every point.
+    fn ball_radius(&self, pts: &[Point], i: usize, (nx, ny): (f64, f64), diag: f64) -> f64 {
+        let x = pts[i];
+        let tau = 1e-9 * (diag + x.x.abs().max(x.y.abs()));
+        let mut best = f64::INFINITY;
+        let mut stack = Vec::with_capacity(64);
+        if !self.nodes.is_empty() {
+            stack.push(0);
+        }
+        while let Some(k) = stack.pop() {
+            let node = &self.nodes[k];
+            let (lo, hi) = (node.lo, node.hi);
+            let up = [lo.x, hi.x]
+                .iter()
+                .flat_map(|&cx| [lo.y, hi.y].map(|cy| (cx - x.x) * nx + (cy - x.y) * ny))
+                .fold(f64::NEG_INFINITY, f64::max);
+            if up < -tau {
+                continue;
+            }
+            // Every value in the box is at least dist² / (2 · up) and dist / 2.
+            let dx = (lo.x - x.x).max(x.x - hi.x).max(0.0);
+            let dy = (lo.y - x.y).max(x.y - hi.y).max(0.0);
+            let dist2 = dx * dx + dy * dy;
+            let bound = if up > 0.0 {
+                (dist2 / (2.0 * up)).max(0.5 * dist2.sqrt())
+            } else {
+                0.5 * dist2.sqrt()
+            };
+            if bound * (1.0 - 1e-9) > best {
+                continue;
+            }
+            match node.kids {
+                Some((l, r)) => {
+                    stack.push(r);
+                    stack.push(l);
+                }
+                None => {
+                    for &j in &self.order[node.range.0..node.range.1] {
+                        let y = pts[j];
+                        let (dx, dy) = (y.x - x.x, y.y - x.y);
+                        let d2 = dx * dx + dy * dy;
+                        let dn = dx * nx + dy * ny;
+                        if j != i && d2 > 0.0 && dn > 1e-12 * d2.sqrt() {
+                            best = best.min(d2 / (2.0 * dn));
+                        }
+                    }
+                }
+            }
+        }
+        best
+    }
+}
+
 /// A uniform bucket grid over points, for nearest-point distance queries
 /// (an `f64` construction used by samplers and metrics, never by topology).
 pub(crate) struct Grid {
@@ -1145,21 +1246,6 @@ impl Grid {
     fn cell_of(&self, p: Point) -> usize {
         let (cx, cy) = self.coords(p);
         cy * self.w + cx
-    }
-
-    /// Calls `f` on every point index in a cell meeting the square of
-    /// half-side `reach` around `p` (a superset of the disk of radius `reach`).
-    pub(crate) fn visit_square(&self, p: Point, reach: f64, mut f: impl FnMut(usize)) {
-        let lo = self.coords(Point::new(p.x - reach, p.y - reach));
-        let hi = self.coords(Point::new(p.x + reach, p.y + reach));
-        for y in lo.1..=hi.1 {
-            for x in lo.0..=hi.0 {
-                let c = y * self.w + x;
-                for &i in &self.items[self.start[c]..self.start[c + 1]] {
-                    f(i);
-                }
-            }
-        }
     }
 
     /// Distance from `p` to the nearest of `pts` (the points the grid was
