@@ -6,7 +6,11 @@
 //! cargo run --release -p lune-benches --example crwn_timing -- CASE N
 //! ```
 //! `CASE`: `circle` (a clean circle, `N` uniform points), `blob` (a clean
-//! blob, the same), `noisy` (the
+//! blob, the same), `arc` (the adversarial family of step 4, [`arc_points`]:
+//! `N` points on an arc just outside the first prune circle, fixed radius
+//! 1; one walk, [`crwn_filter`], is timed), `cloud` (`N` uniform points in
+//! the unit square, radius `√(250 / (π N))`: circles of about 250 points, many
+//! with every longest pair invalid; one walk timed), `noisy` (the
 //! thesis noise model: `N/3` samples of a blob, three disk-noise points each,
 //! factor 0.1), `lattice` (`N` ignored: the 524,288 integer points of
 //! `x² + y² = 5·13·17·…·157`, seventeen primes `≡ 1 mod 4`, all on one
@@ -57,6 +61,21 @@ pub fn lattice_circle_points() -> Vec<Point> {
     out
 }
 
+/// The adversarial family of CRWN's step 4: the origin (the first seed, alone
+/// in its circle of radius 1) and `n` points evenly spread over the arc of
+/// radius `1 + 10⁻⁴` about it from 30° to 150°. The second seed is the arc's
+/// first point; its circle holds about half the arc, and every chord of more
+/// than about 1.6° has its midpoint inside the first circle: all but Θ(k)
+/// of the circle's Θ(k²) pairs are rejected before a valid one.
+pub fn arc_points(n: usize) -> Vec<Point> {
+    let mut pts = vec![Point::new(0.0, 0.0)];
+    for i in 0..n {
+        let a = (30.0 + 120.0 * i as f64 / n as f64).to_radians();
+        pts.push(Point::new(1.0001 * a.cos(), 1.0001 * a.sin()));
+    }
+    pts
+}
+
 /// CPU time (user + system) of this process in seconds, from
 /// `/proc/self/stat` (clock ticks, assumed 100 a second); `NaN` elsewhere.
 fn cpu_seconds() -> f64 {
@@ -97,6 +116,35 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             prep.noisy(&r, &noise, 1)?.points
         }
         "lattice" => lattice_circle_points(),
+        "arc" | "cloud" => {
+            let (pts, radius) = if case == "arc" {
+                (arc_points(n), 1.0)
+            } else {
+                use rand::{RngExt, SeedableRng};
+                let mut rng = rand_pcg::Pcg64::seed_from_u64(19);
+                let pts = (0..n)
+                    .map(|_| Point::new(rng.random_range(0.0..1.0), rng.random_range(0.0..1.0)))
+                    .collect();
+                (pts, (250.0 / (core::f64::consts::PI * n as f64)).sqrt())
+            };
+            let params = CrwnParams {
+                radius: Some(radius),
+                ..CrwnParams::default()
+            };
+            let (t0, c0) = (Instant::now(), cpu_seconds());
+            let f = crwn_filter(&pts, &params)?;
+            let (wt, wc) = (t0.elapsed().as_secs_f64(), cpu_seconds() - c0);
+            let most = f.circles.iter().map(|c| c.inside.len()).max();
+            let rejected: usize = f.circles.iter().map(|c| c.rejected).sum();
+            println!(
+                "{case} n={}: crwn filter (radius {radius}) {wt:.3}s (cpu {wc:.2}s); {} circles, \
+                 most points in a circle {most:?}, pairs rejected {rejected}, {} filtered points",
+                pts.len(),
+                f.circles.len(),
+                f.points.len()
+            );
+            return Ok(());
+        }
         other => return Err(format!("unknown case {other}").into()),
     };
     let t0 = Instant::now();

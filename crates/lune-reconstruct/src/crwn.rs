@@ -66,24 +66,53 @@
 //!    indices) are the answer. This is the case on clean samples, where a
 //!    circle holds Θ(n) points (the seed lies at the previous circle and the
 //!    points behind it are gone: the farthest pair is valid).
-//! 2. **A threshold search** when every longest pair is invalid (a circle in
-//!    a two-dimensional cloud: its farthest points are the tips of the
-//!    crescent the previous circle left, their midpoint inside it): the pairs
-//!    with `f64` key at least `t` from a 2-d tree over the circle's points,
-//!    `t` lowered round by round (at most five), exactly sorted, the first
-//!    valid one certified as in 3. O(k log k + m log m) for the `m` pairs
-//!    collected, about the `R` pairs rejected before the answer.
+//! 2. **A branch and bound** (the private module `search`) when every longest pair is
+//!    invalid, for circles of at least 48 points (a circle in a
+//!    two-dimensional cloud: its farthest points are the tips of the crescent
+//!    the previous circle left, their midpoint inside it; or a dense arc just
+//!    outside the previous circle, whose long chords all have their midpoints
+//!    inside it): pairs of nodes of a 2-d tree over the circle's points,
+//!    skipped whole only on a proof about every pair in them (every rounded
+//!    midpoint inside the previous disk: four exact predicates on the
+//!    corners of a box, by monotone rounding and convexity; or every pair
+//!    exactly shorter, or for the count longer, than the answer: `f64`
+//!    bounds through `surely_shorter`); every other pair is decided as the
+//!    definition decides it. It finds the first valid pair, then counts the
+//!    pairs before it without listing them. O(k) memory.
 //! 3. **The quadratic passes**, for circles of fewer than 48 points whose
-//!    longest pairs are invalid, and when the threshold search would collect
-//!    more than 2²² pairs: one O(k²) pass keeps the 32 pairs with the largest
+//!    longest pairs are invalid: one pass keeps the 32 pairs with the largest
 //!    `f64` length keys; their exact order gives the answer when the
 //!    certificate holds (every pair left out is exactly shorter than the
-//!    chosen one), else the definition's O(k² log k) exact sort of every pair.
+//!    chosen one), else the definition's exact sort of every pair.
 //!
-//! So the walk is O(n log n) unless circles reject Θ(k²) of their pairs (a
-//! dense arc just outside the previous circle: its long chords have their
-//! midpoints inside it); that is the definition's cost, the pairs before the
-//! answer being tested one by one. Measured (`crwn_timing`, default radius
+//! The adversarial family (a dense arc just outside the previous circle,
+//! radius about the arc's: all but Θ(k) of the circle's Θ(k²) pairs are
+//! rejected) took O(k² log k) time and O(k²) memory (the definition's sort:
+//! 1.2 s CPU at 10³ points, more than 300 s at 10⁴, 80 GB of pairs at 10⁵); the
+//! branch and bound visits O(k log k) node and point pairs there (counted by
+//! `issue_19_item_5_crwn_adversarial_arc_does_no_quadratic_work`; 0.01 s,
+//! 0.1 s, 1.3 s CPU at 10³, 10⁴, 10⁵, `crwn_timing arc`).
+//!
+//! **No O(k log k) worst case is claimed, and why.** The rejected count is
+//! part of the output (the viewer shows it), and it is a distance count.
+//! With the previous centre `p` at the origin, a pair's (true) midpoint is
+//! inside the previous circle iff `|a + b| ≤ 2r`. Put two clusters `A` and
+//! `B` of `k/2` points each, of diameter `δ`, at angles `±α` on the circle of
+//! radius `R` about `p`, with `R cos α < r` (every `A × B` chord has its
+//! midpoint inside the previous circle); a pair `u`, `v` at radius `R'`
+//! beside `A` and `B` with `R' cos α > r > (R + R')/2 · cos α` (its midpoint
+//! is outside, those of `u × B` and `v × A` are inside), `|uv| = L` anywhere
+//! between the shortest and longest `A × B` distance; and the seed `c` at
+//! radius in `(r, R]` between them (rotated so that `p` is the lowest point
+//! and `c` the nearest to it). For small `δ` and `α` no valid pair is
+//! longer than `L`, so the answer has length `L` and `rejected` is `#{(a, b) ∈ A × B :
+//! |ab| > L}` plus O(k) pairs of `u`, `v`, `c`, each countable in O(1). `A`
+//! and `B` are arbitrary up to a similarity: computing `rejected` is offline
+//! counting of points outside congruent disks (for each `a ∈ A`, the points
+//! of `B` farther than `L`), for which the best known algorithms take about
+//! k^{4/3} time (partition trees); none near-linear is known. The branch and
+//! bound keeps the definition's output and O(k) memory; its worst case is
+//! the O(k²) point pairs. Measured (`crwn_timing`, default radius
 //! rule, loaded machine; `docs/performance.md`): a clean circle of 2·10⁵
 //! points 46 s → 1.1 s, 10⁶ points 6.7 s (more than 900 s before), the
 //! 524,288 lattice points of one circle 383 s → 9.5 s. [`crwn_naive`] is
@@ -100,6 +129,8 @@ use lune_predicates::{
 };
 
 use crate::cr::{cr_points, Cells, CrError, CrOutput, HullPolicy};
+
+mod search;
 
 /// Whether a point exactly on a prune circle counts as inside it.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -524,18 +555,20 @@ fn walk_with(
                 choice = Choice::Single;
             }
         } else {
-            let valid = |m: Point| !prev.is_some_and(|pc| inside_of(pc, m));
+            let invalid = |m: Point| prev.is_some_and(|pc| inside_of(pc, m));
+            let valid = |m: Point| !invalid(m);
             let found = if naive {
                 None
             } else {
                 match first_valid_on_hull(points, &inside, &valid, work) {
                     Ok(answer) => Some(answer),
-                    Err(d) => {
-                        first_valid_among_far(points, &inside, &valid, d, work).or_else(|| {
-                            work.quadratic_pairs += pairs_of(inside.len()) as u64;
-                            work.quadratic_most = work.quadratic_most.max(inside.len());
-                            first_valid_among_longest(points, &inside, &valid, LONGEST)
-                        })
+                    Err(_) if inside.len() >= FAR_MIN_POINTS => Some(
+                        search::first_valid_by_search(points, &inside, &invalid, work),
+                    ),
+                    Err(_) => {
+                        work.quadratic_pairs += pairs_of(inside.len()) as u64;
+                        work.quadratic_most = work.quadratic_most.max(inside.len());
+                        first_valid_among_longest(points, &inside, &valid, LONGEST)
                     }
                 }
             };
@@ -626,8 +659,10 @@ struct Work {
     hull_points: u64,
     /// Antipodal pairs the hull path compared.
     antipodal_pairs: u64,
-    /// Pairs collected by the threshold search ([`first_valid_among_far`]).
-    far_pairs: u64,
+    /// Node pairs visited by the branch and bound ([`search`]).
+    search_nodes: u64,
+    /// Point pairs it compared.
+    search_pairs: u64,
     /// Pairs visited by the quadratic passes ([`first_valid_among_longest`],
     /// [`first_valid_pair`]).
     quadratic_pairs: u64,
@@ -811,18 +846,13 @@ fn first_valid_on_hull(
     Ok((Some((a, b)), rejected))
 }
 
-/// Pairs the threshold search ([`first_valid_among_far`]) may collect in a
-/// round before it leaves the circle to the quadratic passes.
-const FAR_PAIRS_CAP: usize = 1 << 22;
-
-/// Circles of at most this many points go straight to the quadratic passes
-/// when their longest pairs are all invalid (a few hundred pairs at most).
+/// Circles of fewer than this many points go straight to the quadratic
+/// passes when their longest pairs are all invalid (about a thousand pairs
+/// at most); larger ones to the branch and bound ([`search`]).
 const FAR_MIN_POINTS: usize = 48;
 
-/// A 2-d tree over the points of one circle, for "every pair with key at
-/// least `t`": node pairs whose bounding boxes are everywhere closer than
-/// `t` are skipped, so the work follows the pairs reported (plus the box
-/// pairs at the threshold), not `k²`.
+/// A 2-d tree over the points of one circle, for the branch and bound over
+/// its pairs ([`search`]): node pairs are bounded by their bounding boxes.
 struct FarTree<'a> {
     points: &'a [Point],
     /// Input indices, in tree order.
@@ -882,122 +912,6 @@ impl<'a> FarTree<'a> {
         let dy = (a[3] - b[1]).max(b[3] - a[1]);
         (dx * dx + dy * dy) * (1.0 + MARGIN) + f64::MIN_POSITIVE
     }
-
-    /// Every pair `(a, b)`, `a < b`, with `key ≥ t` between nodes `u` and `v`
-    /// (`u == v`: within it), into `out`; `false` as soon as `out` would
-    /// exceed `cap`.
-    fn far(
-        &self,
-        u: usize,
-        v: usize,
-        t: f64,
-        cap: usize,
-        out: &mut Vec<(u64, usize, usize)>,
-    ) -> bool {
-        let (ulo, uhi, ubox, uc) = self.nodes[u];
-        let (vlo, vhi, vbox, vc) = self.nodes[v];
-        if Self::reach(&ubox, &vbox) < t {
-            return true;
-        }
-        let (u_leaf, v_leaf) = (uc[0] == usize::MAX, vc[0] == usize::MAX);
-        if u == v && !u_leaf {
-            return self.far(uc[0], uc[0], t, cap, out)
-                && self.far(uc[0], uc[1], t, cap, out)
-                && self.far(uc[1], uc[1], t, cap, out);
-        }
-        if u_leaf && v_leaf {
-            for (k, &a) in self.idx[ulo..uhi].iter().enumerate() {
-                let from = if u == v { ulo + k + 1 } else { vlo };
-                for &b in &self.idx[from..vhi] {
-                    let key = key(self.points[a], self.points[b]);
-                    if key >= t {
-                        if out.len() == cap {
-                            return false;
-                        }
-                        out.push((key.to_bits(), a.min(b), a.max(b)));
-                    }
-                }
-            }
-            return true;
-        }
-        // Split the node with more points (a leaf is never split).
-        if v_leaf || (!u_leaf && uhi - ulo >= vhi - vlo) {
-            self.far(uc[0], v, t, cap, out) && self.far(uc[1], v, t, cap, out)
-        } else {
-            self.far(u, vc[0], t, cap, out) && self.far(u, vc[1], t, cap, out)
-        }
-    }
-}
-
-/// [`first_valid_pair`]'s answer from the pairs with the largest keys, found
-/// by a threshold search instead of a pass over all `k²` pairs, or `None`
-/// (then the caller runs the quadratic passes): for the circles whose longest
-/// pairs are all invalid ([`first_valid_on_hull`] declined), typically a
-/// prune circle in a two-dimensional cloud, whose farthest points are the two
-/// tips of the crescent left by the previous circle, with their midpoint
-/// inside it.
-///
-/// Round by round, with `d` the key of a longest pair: every pair with key at least
-/// `t = d (1 - s)` (`s = 2⁻⁸, 2⁻⁶, …`; and then just below the key of the
-/// last round's answer), exactly sorted in the candidate order and scanned
-/// for the first valid one `v`; `v` is the answer when `t` is
-/// [`surely_shorter`] than `v`'s key (every pair left out has key below `t`,
-/// so is exactly shorter than `v`: the certificate of
-/// [`first_valid_among_longest`]); the last round takes every pair and is
-/// the definition. At most five rounds, each O(m log m) for the `m` pairs it
-/// collects (at most [`FAR_PAIRS_CAP`], else `None`): O(k log k + R log R)
-/// when `R` pairs are rejected (and the pairs within a few per cent of the
-/// answer's length are not many more).
-fn first_valid_among_far(
-    points: &[Point],
-    inside: &[usize],
-    valid: &impl Fn(Point) -> bool,
-    d: f64,
-    work: &mut Work,
-) -> Option<(Option<(usize, usize)>, usize)> {
-    if inside.len() < FAR_MIN_POINTS {
-        return None;
-    }
-    let tree = FarTree::new(points, inside);
-    if !(d.is_finite() && d > 0.0) {
-        return None;
-    }
-    let mut s = 1.0 / 256.0;
-    let mut t = d * (1.0 - s);
-    let mut pairs = Vec::new();
-    // s = 2⁻⁸, 2⁻⁶, 2⁻⁴, 2⁻², then every pair (t = -∞): five rounds.
-    for _ in 0..5 {
-        pairs.clear();
-        if !tree.far(0, 0, t, FAR_PAIRS_CAP, &mut pairs) {
-            return None;
-        }
-        work.far_pairs += pairs.len() as u64;
-        pairs.sort_by(|&(_, a, b), &(_, x, y)| candidate_order(points, (a, b), (x, y)));
-        let first = pairs
-            .iter()
-            .position(|&(_, a, b)| valid(midpoint(points[a], points[b])));
-        let every = t == f64::NEG_INFINITY;
-        match first {
-            Some(i) if every || surely_shorter(t, f64::from_bits(pairs[i].0)) => {
-                return Some((Some((pairs[i].1, pairs[i].2)), i));
-            }
-            None if every => return Some((None, pairs.len())),
-            _ => {}
-        }
-        s *= 4.0;
-        let mut next = d * (1.0 - s);
-        if let Some(i) = first {
-            // Just below v's key: the next round certifies v or a pair before it.
-            let kv = f64::from_bits(pairs[i].0);
-            next = next.min((kv - f64::from_bits(64)) * (1.0 - 32.0 * f64::EPSILON));
-        }
-        t = if s < 1.0 && next > 0.0 {
-            next
-        } else {
-            f64::NEG_INFINITY
-        };
-    }
-    None
 }
 
 /// Pairs kept by [`first_valid_among_longest`].
@@ -1854,7 +1768,7 @@ mod tests {
             assert!(work.antipodal_pairs <= 4 * n, "{work:?}");
         }
         // A cloud: circles of ~250 points, some with every longest pair
-        // invalid (the threshold search), none through a quadratic pass.
+        // invalid (the branch and bound), none through a quadratic pass.
         use rand::{RngExt, SeedableRng};
         let mut rng = rand_pcg::Pcg64::seed_from_u64(19);
         let cloud: Vec<Point> = (0..200_000)
@@ -1869,7 +1783,10 @@ mod tests {
         let f = walk_counted(&t, &params, false, &mut work).unwrap();
         assert!(f.circles.len() > 1000);
         assert!(work.quadratic_most < FAR_MIN_POINTS, "{work:?}");
-        assert!(work.far_pairs < 200_000, "{work:?}");
+        assert!(
+            work.search_nodes + work.search_pairs < 2_000_000,
+            "{work:?}"
+        );
         let small = [circle(3000), lattice];
         for pts in &small {
             let radius = pts.iter().map(|p| p.x).fold(0.0, f64::max) * 0.5;
@@ -1933,12 +1850,11 @@ mod tests {
     }
 
     proptest! {
-        /// The threshold search answers as the definition whenever it answers,
-        /// on prune circles of a cloud (the longest pairs join the two tips of
-        /// the crescent and are invalid), with grid ties and copies; and it
-        /// always answers there (every pair fits under the cap).
+        /// The hull path, else the branch and bound, answers as the
+        /// definition on prune circles of a cloud (the longest pairs join the
+        /// two tips of the crescent and are invalid), with grid ties and copies.
         #[test]
-        fn far_selection_matches_the_definition(
+        fn cloud_circle_selection_matches_the_definition(
             n in 48usize..130,
             d in 1.0f64..1.6,
             angle in 0.0f64..6.3,
@@ -1952,13 +1868,14 @@ mod tests {
             }
             let inside: Vec<usize> = (0..points.len()).collect();
             let o = Point::new(0.0, 0.0);
-            let valid = |m: Point| compare_distance_to(o, 1.0, m) == Ordering::Greater;
+            let invalid = |m: Point| compare_distance_to(o, 1.0, m) != Ordering::Greater;
+            let valid = |m: Point| !invalid(m);
             let want = first_valid_pair(&points, &inside, &valid);
             match first_valid_on_hull(&points, &inside, &valid, &mut Work::default()) {
                 Ok(got) => prop_assert_eq!(got, want),
-                Err(dk) => {
-                    let got = first_valid_among_far(&points, &inside, &valid, dk, &mut Work::default());
-                    prop_assert_eq!(got, Some(want));
+                Err(_) => {
+                    let got = search::first_valid_by_search(&points, &inside, &invalid, &mut Work::default());
+                    prop_assert_eq!(got, want);
                 }
             }
         }
@@ -1966,7 +1883,7 @@ mod tests {
 
     /// A uniform cloud with a radius override (prune circles of ~60 and ~200
     /// points, some with every longest pair invalid): equal to the naive
-    /// walk; step 4 takes the threshold search there, and a quadratic pass
+    /// walk; step 4 takes the branch and bound there, and a quadratic pass
     /// only on circles of fewer than [`FAR_MIN_POINTS`] points.
     #[test]
     fn tree_walk_equals_naive_walk_on_a_cloud_with_a_large_radius() {
@@ -1990,23 +1907,58 @@ mod tests {
             let fast = walk_counted(&t, &params, false, &mut work).unwrap();
             assert_eq!(fast, crwn_naive(set, &params).unwrap(), "r = {r}");
             assert!(work.quadratic_most < FAR_MIN_POINTS, "{work:?}");
-            far += work.far_pairs;
+            far += work.search_pairs;
         }
         assert!(far > 0);
+    }
+
+    /// The adversarial family of step 4: the origin (the first seed) and `n`
+    /// points on the arc of radius `1 + gap` about it, from `from` to `from +
+    /// span` degrees, each moved radially outwards by up to `thick` (a band,
+    /// from `seed`) and snapped to a grid of step `2^-snap` when `snap > 0`
+    /// (ties). With radius 1 the second circle's long chords have their
+    /// midpoints inside the first circle.
+    fn adversarial_arc(
+        n: usize,
+        gap: f64,
+        (from, span): (f64, f64),
+        thick: f64,
+        snap: i32,
+        seed: u64,
+    ) -> Vec<Point> {
+        use rand::{RngExt, SeedableRng};
+        let mut rng = rand_pcg::Pcg64::seed_from_u64(seed);
+        let unit = 2f64.powi(-snap);
+        let mut pts = vec![Point::new(0.0, 0.0)];
+        for i in 0..n {
+            let a = (from + span * i as f64 / n as f64).to_radians();
+            let r = 1.0
+                + gap
+                + if thick > 0.0 {
+                    rng.random_range(0.0..thick)
+                } else {
+                    0.0
+                };
+            let mut p = Point::new(r * a.cos(), r * a.sin());
+            if snap > 0 {
+                p = Point::new((p.x / unit).round() * unit, (p.y / unit).round() * unit);
+            }
+            // Snapping may move a point into the first circle: keep it out.
+            if compare_distance_to(Point::new(0.0, 0.0), 1.0, p) == Ordering::Greater {
+                pts.push(p);
+            }
+        }
+        pts
     }
 
     /// The hard case of the definition: a dense arc just outside the previous
     /// circle (points at distance 1.0001 from the first seed, radius 1), whose
     /// long chords all have their midpoints inside it: most pairs of the
-    /// second circle are rejected. The threshold search reaches its last
-    /// round (every pair) and equals the naive walk.
+    /// second circle are rejected. The branch and bound ([`search`]) answers
+    /// and equals the naive walk.
     #[test]
     fn tree_walk_equals_naive_walk_on_an_arc_around_the_previous_centre() {
-        let mut pts = vec![Point::new(0.0, 0.0)];
-        for i in 0..400 {
-            let a = (30.0 + 120.0 * f64::from(i) / 400.0).to_radians();
-            pts.push(Point::new(1.0001 * a.cos(), 1.0001 * a.sin()));
-        }
+        let pts = adversarial_arc(400, 1e-4, (30.0, 120.0), 0.0, 0, 0);
         let params = CrwnParams {
             radius: Some(1.0),
             ..CrwnParams::default()
@@ -2023,8 +1975,114 @@ mod tests {
             c.rejected,
             c.inside.len()
         );
-        assert!(work.far_pairs > pairs_of(c.inside.len()) as u64, "{work:?}");
+        assert!(work.search_pairs > 0, "{work:?}");
         assert!(work.quadratic_most < FAR_MIN_POINTS, "{work:?}");
+    }
+
+    proptest! {
+        /// The branch and bound answers as the definition (every pair,
+        /// exactly sorted) on the adversarial arcs (thin or banded, grid
+        /// ties, copies), on prune circles of a cloud and on the step-4 sets
+        /// (random, grid, cocircular, collinear, repeated), with the
+        /// previous disk closed or open anywhere near them.
+        #[test]
+        fn branch_and_bound_matches_the_definition(
+            kind in 0u8..3,
+            n in 48usize..260,
+            gap in prop_oneof![Just(0.0), 1e-6f64..1e-2],
+            span in 20.0f64..200.0,
+            thick in prop_oneof![Just(0.0), 0.0f64..0.05],
+            snap in prop_oneof![Just(0i32), 6i32..14],
+            copies in 0usize..8,
+            set in step4_points(),
+            c in prop::array::uniform2(-10.0f64..20.0),
+            r in 0.0f64..30.0,
+            open in any::<bool>(),
+            seed in 0u64..1000,
+        ) {
+            let (mut points, centre, radius) = match kind {
+                0 => (adversarial_arc(n, gap, (30.0, span), thick, snap, seed), Point::new(0.0, 0.0), 1.0),
+                1 => (crescent(n, 1.0 + gap * 50.0, span.to_radians(), snap.min(5), seed), Point::new(0.0, 0.0), 1.0),
+                _ => (set, Point::new(c[0], c[1]), r),
+            };
+            let m = points.len();
+            for i in 0..copies.min(m) {
+                points.push(points[i * 7 % m]);
+            }
+            let inside: Vec<usize> = (0..points.len()).collect();
+            let invalid = |p: Point| {
+                let s = compare_distance_to(centre, radius, p);
+                if open { s == Ordering::Less } else { s != Ordering::Greater }
+            };
+            let want = first_valid_pair(&points, &inside, &|p| !invalid(p));
+            let got = search::first_valid_by_search(&points, &inside, &invalid, &mut Work::default());
+            prop_assert_eq!(got, want);
+        }
+
+        /// The walk equals the naive walk on the adversarial arcs, with either
+        /// boundary and a radius about the arc's.
+        #[test]
+        fn tree_walk_equals_naive_walk_on_adversarial_arcs(
+            n in 100usize..500,
+            gap in prop_oneof![Just(0.0), 1e-6f64..1e-2],
+            span in 20.0f64..200.0,
+            thick in prop_oneof![Just(0.0), 0.0f64..0.05],
+            snap in prop_oneof![Just(0i32), 6i32..14],
+            radius in prop_oneof![Just(1.0), 0.5f64..1.5],
+            open in any::<bool>(),
+            seed in 0u64..1000,
+        ) {
+            let pts = adversarial_arc(n, gap, (30.0, span), thick, snap, seed);
+            let params = CrwnParams {
+                radius: Some(radius),
+                boundary: if open { Boundary::Open } else { Boundary::Closed },
+                ..CrwnParams::default()
+            };
+            prop_assert_eq!(crwn_filter(&pts, &params).unwrap(), crwn_naive(&pts, &params).unwrap());
+        }
+    }
+
+    /// Issue 19 item 5, the adversarial family: 40,000 points on an arc just
+    /// outside the first circle, radius 1; the second circle holds about
+    /// 13,000 of them, and all but a few thousand of its 10⁸ pairs are
+    /// rejected before a valid one (which the definition, and the threshold
+    /// search's collection, pay pair by pair). The branch and bound visits
+    /// O(k log k) node and point pairs (bounded here by `64 k log₂ k` over
+    /// the whole walk), no quadratic pass at all; equal to the naive walk on
+    /// a smaller arc of the family (thin and banded).
+    #[test]
+    fn issue_19_item_5_crwn_adversarial_arc_does_no_quadratic_work() {
+        let params = CrwnParams {
+            radius: Some(1.0),
+            ..CrwnParams::default()
+        };
+        let pts = adversarial_arc(40_000, 1e-4, (30.0, 120.0), 0.0, 0, 0);
+        let t = triangulate(&pts, Algorithm::DivideAndConquer).unwrap();
+        let mut work = Work::default();
+        let f = walk_counted(&t, &params, false, &mut work).unwrap();
+        let c = &f.circles[1];
+        let k = c.inside.len();
+        assert!(k > 10_000, "{k}");
+        assert!(
+            c.rejected * 10 > pairs_of(k) * 9,
+            "{} of {}",
+            c.rejected,
+            pairs_of(k)
+        );
+        assert_eq!(work.quadratic_pairs, 0, "{work:?}");
+        let n = pts.len() as f64;
+        let bound = 64.0 * n * n.log2();
+        assert!(
+            ((work.search_nodes + work.search_pairs) as f64) < bound,
+            "{work:?}"
+        );
+        for thick in [0.0, 1e-3] {
+            let small = adversarial_arc(1500, 1e-4, (30.0, 120.0), thick, 0, 1);
+            assert_eq!(
+                crwn_filter(&small, &params).unwrap(),
+                crwn_naive(&small, &params).unwrap()
+            );
+        }
     }
 
     #[test]
