@@ -88,10 +88,12 @@
 //! The adversarial family (a dense arc just outside the previous circle,
 //! radius about the arc's: all but Θ(k) of the circle's Θ(k²) pairs are
 //! rejected) took O(k² log k) time and O(k²) memory (the definition's sort:
-//! 1.2 s CPU at 10³ points, more than 300 s at 10⁴, 80 GB of pairs at 10⁵); the
-//! branch and bound visits O(k log k) node and point pairs there (counted by
-//! `issue_19_item_5_crwn_adversarial_arc_does_no_quadratic_work`; 0.01 s,
-//! 0.1 s, 1.3 s CPU at 10³, 10⁴, 10⁵, `crwn_timing arc`).
+//! 1.2 s, 3.9 s, 14 s CPU at 10³, 2·10³, 4·10³ points, more than 300 s at
+//! 10⁴, 80 GB of pairs at 10⁵); the branch and bound visits O(k log k) node
+//! and point pairs there (counted by
+//! `issue_19_item_5_crwn_adversarial_arc_does_no_quadratic_work`; under
+//! 0.01 s, 0.07 s, 0.9–1.3 s CPU at 10³, 10⁴, 10⁵, `crwn_timing arc`, loaded
+//! machine).
 //!
 //! **No O(k log k) worst case is claimed, and why.** The rejected count is
 //! part of the output (the viewer shows it), and it is a distance count.
@@ -696,7 +698,7 @@ fn pairs_of(k: usize) -> usize {
 /// [`first_valid_pair`]'s answer in O(k log k) when the first valid pair is
 /// one of the longest (every pair when the circle is a single position), or
 /// the `f64` key of a longest pair when every longest pair is invalid (then
-/// the caller runs [`first_valid_among_far`], or the quadratic passes).
+/// the caller runs the branch and bound of `search`, or the quadratic passes).
 ///
 /// The longest pairs of a set are pairs of vertices of its convex hull that
 /// are *antipodal* (on two parallel supporting lines), and the rotating
@@ -1783,10 +1785,7 @@ mod tests {
         let f = walk_counted(&t, &params, false, &mut work).unwrap();
         assert!(f.circles.len() > 1000);
         assert!(work.quadratic_most < FAR_MIN_POINTS, "{work:?}");
-        assert!(
-            work.search_nodes + work.search_pairs < 2_000_000,
-            "{work:?}"
-        );
+        assert!(work.search_nodes + work.search_pairs < 400_000, "{work:?}");
         let small = [circle(3000), lattice];
         for pts in &small {
             let radius = pts.iter().map(|p| p.x).fold(0.0, f64::max) * 0.5;
@@ -2043,13 +2042,13 @@ mod tests {
     }
 
     /// Issue 19 item 5, the adversarial family: 40,000 points on an arc just
-    /// outside the first circle, radius 1; the second circle holds about
-    /// 13,000 of them, and all but a few thousand of its 10⁸ pairs are
-    /// rejected before a valid one (which the definition, and the threshold
-    /// search's collection, pay pair by pair). The branch and bound visits
-    /// O(k log k) node and point pairs (bounded here by `64 k log₂ k` over
-    /// the whole walk), no quadratic pass at all; equal to the naive walk on
-    /// a smaller arc of the family (thin and banded).
+    /// outside the first circle, radius 1; the second circle holds more than
+    /// 10,000 of them (the second seed, the arc point nearest the first,
+    /// decides where), and more than nine tenths of its 10⁸ or more pairs are
+    /// rejected before a valid one (the definition sorts them all). The
+    /// branch and bound visits O(k log k) node and point pairs (bounded here
+    /// by `64 n log₂ n` over the whole walk), no quadratic pass at all; equal
+    /// to the naive walk on a smaller arc of the family (thin and banded).
     #[test]
     fn issue_19_item_5_crwn_adversarial_arc_does_no_quadratic_work() {
         let params = CrwnParams {

@@ -1,6 +1,6 @@
 //! Step 4 of CRWN by branch and bound over pairs of 2-d tree nodes: the
 //! definition's pair and rejected count in O(k) memory, for the circles the
-//! hull path and the threshold search leave (a dense arc just outside the
+//! hull path leaves (a circle in a cloud; a dense arc just outside the
 //! previous circle, where Θ(k²) pairs are rejected).
 //!
 //! # What is decided, and why it is the definition
