@@ -263,6 +263,10 @@ fn run_curve_closing(t: &Triangulation, _: &Params) -> Result<Output, MethodErro
     Ok(Output::graph(lune_reconstruct::closing::curve_closing(t)))
 }
 
+fn run_curve_corners(t: &Triangulation, _: &Params) -> Result<Output, MethodError> {
+    Ok(Output::graph(lune_reconstruct::corners::curve_corners(t)))
+}
+
 fn run_curve_junctions(t: &Triangulation, _: &Params) -> Result<Output, MethodError> {
     Ok(Output::graph(lune_reconstruct::closing::curve_junctions(t)))
 }
@@ -445,6 +449,16 @@ pub static METHODS: &[Method] = &[
         params: &[],
         new_points: false,
         run: run_curve_closing,
+    },
+    Method {
+        name: "curve-corners",
+        label: "curve-corners",
+        family: Family::Reconstruction,
+        summary: "curve-closing, then the chords and rungs sharp corners leave rerouted \
+                  (two ends and a chord: the chord out, two edges in), ends closed again",
+        params: &[],
+        new_points: false,
+        run: run_curve_corners,
     },
     Method {
         name: "curve-junctions",

@@ -9,6 +9,7 @@
 #![deny(rustdoc::broken_intra_doc_links)]
 
 pub mod closing;
+pub mod corners;
 pub mod cr;
 pub mod crwn;
 pub mod curve;

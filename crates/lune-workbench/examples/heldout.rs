@@ -1,5 +1,5 @@
 //! The held-out families of issue 20 (`lune_workbench::heldout`): every method of the
-//! standard comparison, `curve-closing` and `curve-junctions` (or the methods given) on the tuning half or the test
+//! standard comparison, `curve-closing`, `curve-corners` and `curve-junctions` (or the methods given) on the tuning half or the test
 //! half, one markdown table per family.
 //!
 //! ```text
@@ -34,6 +34,7 @@ fn main() {
         None => standard_algos()
             .into_iter()
             .chain(parse_algo("curve-closing"))
+            .chain(parse_algo("curve-corners"))
             .chain(parse_algo("curve-junctions"))
             .collect(),
         Some(list) => list
