@@ -36,8 +36,8 @@
 //!
 //! Of `s`'s reroutes the one whose longer new edge is shortest is applied (exact
 //! [`compare_lengths`], ties by `(u, v, t)`): `uv` is removed, `su` and `tv` added. Degrees
-//! stay at most 2 (`s` and `t` go from 1 to 2, `u` stays at 2, `v` stays or goes from 1 to
-//! 2... never above). New edges are Delaunay edges. After the pass, `curve-closing`'s end
+//! stay at most 2 (`s` and `t` go from 1 to 2, `u` keeps 2, `v` loses `u` and gains `t`).
+//! New edges are Delaunay edges. After the pass, `curve-closing`'s end
 //! closing runs again on the result (a rung removal can leave an end next to another).
 //!
 //! # Complexity

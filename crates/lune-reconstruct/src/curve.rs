@@ -45,7 +45,7 @@
 //! 6. **Gap cut**: an edge whose two ends have degree 2 is removed when it is more than
 //!    [`GAP_RATIO`] times longer than every edge within two steps of it along the output
 //!    (the spacing pattern on both sides): the chord kept across the gap of an almost closed
-//!    arc ([`gap_cut`]).
+//!    arc (`gap_cut`).
 //!
 //! # Invariants
 //! The output is a subgraph of the Delaunay graph, on representative
@@ -70,8 +70,8 @@
 //! exact decisions on those points.
 //!
 //! # What it still gets wrong
-//! A gap between two curve ends shorter than [`RATIO`] times the local
-//! spacing is closed; a true edge more than [`RATIO`] times longer than
+//! A gap between two curve ends at most [`GAP_RATIO`] times the spacings
+//! beside it (or [`RATIO`] times the longest edge at its ends) is closed; a true edge more than [`RATIO`] times longer than
 //! both neighbours (very non-uniform sampling) is cut; sharp tips (the
 //! star's 36°: the conservative crust keeps the chord across the tip) and
 //! crossings (figure eight) remain failures of the base graph.

@@ -799,4 +799,29 @@ mod tests {
             "D 0.2: it closes what curve leaves open"
         );
     }
+
+    /// Issue 20 (tuning half): `curve-corners` is exact on more stars than `curve-closing` at
+    /// every spacing, and keeps every clean smooth blob.
+    #[test]
+    fn curve_corners_gains_on_the_tuning_stars_and_keeps_the_smooth_blobs() {
+        let algos: Vec<Algo> = ["curve-closing", "curve-corners"]
+            .iter()
+            .map(|l| crate::experiment::parse_algo(l).unwrap())
+            .collect();
+        let rows = run(Half::Tuning, &["star", "smooth"], &algos, &mut |_, _| {}).unwrap();
+        let ok = |fam: &str, a: &str, eps: f64| {
+            rows.iter()
+                .filter(|r| r.family == fam && r.row.algo == a && r.row.eps == eps && r.row.success)
+                .count()
+        };
+        for eps in [0.1, 0.2, 0.3] {
+            assert!(
+                ok("star", "curve-corners", eps) > ok("star", "curve-closing", eps),
+                "eps {eps}"
+            );
+        }
+        for eps in [0.1, 0.2, 0.3, 0.4, 0.5] {
+            assert_eq!(ok("smooth", "curve-corners", eps), 4, "eps {eps}");
+        }
+    }
 }
