@@ -82,9 +82,19 @@ fn longest(
 
 /// Rules 1–3 on `base` (maximum degree 2), in rounds.
 pub(crate) fn close_ends(t: &Triangulation, base: &[Edge], ratio: f64) -> Vec<Edge> {
+    close_ends_on(t, &lune_graphs::rng(t).adjacency(), base, ratio)
+}
+
+/// [`close_ends`] with the triangulation's RNG given (`rng`, its adjacency), so that a caller
+/// closing twice computes it once.
+pub(crate) fn close_ends_on(
+    t: &Triangulation,
+    rng: &lune_graphs::Adjacency,
+    base: &[Edge],
+    ratio: f64,
+) -> Vec<Edge> {
     let pts = t.points();
     let n = pts.len();
-    let rng = lune_graphs::rng(t).adjacency();
     let mut adj: Vec<Vec<usize>> = vec![Vec::new(); n];
     for &(a, b) in base {
         adj[a].push(b);

@@ -51,8 +51,8 @@ use lune_delaunay::{Triangulation, VertexId};
 use lune_graphs::Graph;
 use lune_predicates::{angle_sign, compare_distance, compare_lengths};
 
-use crate::closing::{close_ends, closing_edges, CLOSE_RATIO};
-use crate::curve::longer_than_ratio;
+use crate::closing::{close_ends_on, CLOSE_RATIO};
+use crate::curve::{curve_edges, longer_than_ratio};
 use crate::Edge;
 
 /// The length bound of rule 1 (a power of two: the comparison is exact).
@@ -67,12 +67,14 @@ pub fn curve_corners(t: &Triangulation) -> Graph {
 
 /// The edges of [`curve_corners`], `(i < j)`, sorted.
 pub fn corner_edges(t: &Triangulation) -> Vec<Edge> {
-    let base = closing_edges(t, CLOSE_RATIO);
+    // `closing_edges`, with the RNG kept for the second closing.
+    let rng = lune_graphs::rng(t).adjacency();
+    let base = close_ends_on(t, &rng, &curve_edges(t), CLOSE_RATIO);
     let moved = reroute(t, &base, REROUTE_RATIO);
     if moved == base {
         return base;
     }
-    close_ends(t, &moved, CLOSE_RATIO)
+    close_ends_on(t, &rng, &moved, CLOSE_RATIO)
 }
 
 /// A reroute `(u, v, t)` for the end `s` (module docs, rules 1–2), checked on `adj`.
@@ -188,7 +190,7 @@ pub(crate) fn reroute(t: &Triangulation, base: &[Edge], ratio: f64) -> Vec<Edge>
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::curve::curve_edges;
+    use crate::closing::closing_edges;
     use lune_delaunay::{triangulate, Algorithm};
     use lune_predicates::Point;
 
@@ -316,6 +318,37 @@ mod tests {
             })
             .unwrap();
         assert!(changed.get() > 10, "reroutes in {} cases", changed.get());
+    }
+
+    /// `corner_edges` (one RNG for both closings) is the composition of its steps, each
+    /// computing its own RNG.
+    #[test]
+    fn corner_edges_is_the_composition_of_its_steps() {
+        let k = 5;
+        let half = core::f64::consts::PI / k as f64;
+        let pts: Vec<Point> = (0..2 * k)
+            .flat_map(|i| {
+                let c = |i: usize| {
+                    let a = 0.3 + i as f64 * half;
+                    let r = if i % 2 == 0 { 1.0 } else { 0.3 };
+                    Point::new(r * a.cos(), r * a.sin())
+                };
+                let (a, b) = (c(i), c((i + 1) % (2 * k)));
+                (0..4).map(move |j| {
+                    let f = f64::from(j) / 4.0 + 0.01 * f64::from((i * 7 + j as usize) as u32 % 3);
+                    Point::new(a.x + f * (b.x - a.x), a.y + f * (b.y - a.y))
+                })
+            })
+            .collect();
+        let t = triangulate(&pts, Algorithm::default()).unwrap();
+        let base = closing_edges(&t, CLOSE_RATIO);
+        let moved = reroute(&t, &base, REROUTE_RATIO);
+        let want = if moved == base {
+            base
+        } else {
+            crate::closing::close_ends(&t, &moved, CLOSE_RATIO)
+        };
+        assert_eq!(corner_edges(&t), want);
     }
 
     /// A tip `t` whose edge `tu` is kept, the chord `uv` across the tip, and the end `s` one
