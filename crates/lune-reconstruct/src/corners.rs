@@ -15,10 +15,8 @@
 //! degree-2 matching. `curve`'s own end matching cannot do it: it only adds edges.
 //!
 //! The idea of deciding from *pairs of ends and half-neighbours* is HNN-crust's
-//! (Ohrhallinger, Mitchell, Wimmer, SGP 2016: an edge where each end is a half-neighbour of
-//! the other); the idea that a corner is recognised by what the reconstruction leaves around
-//! it, not by an angle threshold, is the one of the corner discussion in Ohrhallinger et al.'s
-//! 2021 survey of 2D curve reconstruction.
+//! (Ohrhallinger, Mitchell, Wimmer, SGP 2016), as in `curve-closing`; the reroute itself was
+//! derived from the tuning-half failures.
 //!
 //! # Rule (one pass, ends in increasing index order; later ends see earlier reroutes)
 //! For an end `s` (degree 1, edge `s s'`) a *reroute* `(u, v, t)` is: a Delaunay neighbour
