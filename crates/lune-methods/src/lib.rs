@@ -435,7 +435,7 @@ pub static METHODS: &[Method] = &[
         label: "curve",
         family: Family::Reconstruction,
         summary: "lune's reconstruction of a clean sample: conservative crust, degree cap, \
-                  long-edge cut, end matching and corner pairs, isolated tips put back, gap cut",
+                  long-edge cut, end matching and corner pairs, isolated tips put back",
         params: &[],
         new_points: false,
         run: run_curve,

@@ -42,10 +42,6 @@
 //!    re-examines only the ends a join of the round before can affect).
 //!
 //! 5. **Isolated tips** put back (`tips.rs`).
-//! 6. **Gap cut**: an edge whose two ends have degree 2 is removed when it is more than
-//!    [`GAP_RATIO`] times longer than every edge within two steps of it along the output
-//!    (the spacing pattern on both sides): the chord kept across the gap of an almost closed
-//!    arc (`gap_cut`).
 //!
 //! # Invariants
 //! The output is a subgraph of the Delaunay graph, on representative
@@ -70,8 +66,8 @@
 //! exact decisions on those points.
 //!
 //! # What it still gets wrong
-//! A gap between two curve ends at most [`GAP_RATIO`] times the spacings
-//! beside it (or [`RATIO`] times the longest edge at its ends) is closed; a true edge more than [`RATIO`] times longer than
+//! A gap between two curve ends shorter than [`RATIO`] times the local
+//! spacing is closed; a true edge more than [`RATIO`] times longer than
 //! both neighbours (very non-uniform sampling) is cut; sharp tips (the
 //! star's 36°: the conservative crust keeps the chord across the tip) and
 //! crossings (figure eight) remain failures of the base graph.
@@ -262,62 +258,7 @@ pub(crate) fn curve_edges(t: &Triangulation) -> Vec<Edge> {
     // 4. End matching.
     match_ends(t, &mut adj, false);
     // 5. Isolated samples (sharp tips) routed through the edge they face.
-    let edges = crate::tips::insert_isolated(t, adj.edges());
-    // 6. Gaps of open curves opened.
-    gap_cut(t.points(), edges)
-}
-
-/// The gap ratio of step 6 (a power of two, so the scaled comparison is exact).
-pub const GAP_RATIO: f64 = 2.0;
-
-/// The edges along the curve within two steps of `pq` on either side: `pp'`, `p'p''`,
-/// `qq'`, `q'q''` (those that exist) in a graph of maximum degree 2.
-fn spacing_pattern(adj: &[[usize; 2]], p: usize, q: usize) -> Vec<Edge> {
-    const NONE: usize = usize::MAX;
-    let other = |x: usize, not: usize| adj[x].iter().copied().find(|&y| y != not && y != NONE);
-    let mut out = Vec::new();
-    for (x, y) in [(p, q), (q, p)] {
-        if let Some(x1) = other(x, y) {
-            out.push((x, x1));
-            if let Some(x2) = other(x1, x).filter(|&x2| x2 != y) {
-                out.push((x1, x2));
-            }
-        }
-    }
-    out
-}
-
-/// Step 6 of [`curve`], the gap cut: an edge `pq` whose two ends both have degree 2 is
-/// removed when it is more than [`GAP_RATIO`] times longer than every edge of its spacing
-/// pattern (the edges within two steps of `p` and of `q` along the output; exact, a
-/// power-of-two scaling and `compare_lengths`). This is the chord the conservative crust
-/// keeps across the gap of an almost closed arc (its disk lies outside the arc, away from
-/// the Voronoi vertices) and that the long-edge cut's 4× lets through. All decisions on the
-/// graph before the step (no order dependence). `edges` sorted, maximum degree 2; O(n).
-pub(crate) fn gap_cut(pts: &[Point], edges: Vec<Edge>) -> Vec<Edge> {
-    const NONE: usize = usize::MAX;
-    let mut adj = vec![[NONE; 2]; pts.len()];
-    for &(a, b) in &edges {
-        for (x, y) in [(a, b), (b, a)] {
-            let slot = if adj[x][0] == NONE { 0 } else { 1 };
-            adj[x][slot] = y;
-        }
-    }
-    let full = |x: usize| adj[x][1] != NONE;
-    edges
-        .iter()
-        .copied()
-        .filter(|&(p, q)| {
-            if !(full(p) && full(q)) {
-                return true;
-            }
-            let refs = spacing_pattern(&adj, p, q);
-            let gap = refs
-                .iter()
-                .all(|&(a, b)| longer_than_ratio(pts[p], pts[q], pts[a], pts[b], GAP_RATIO));
-            !gap
-        })
-        .collect()
+    crate::tips::insert_isolated(t, adj.edges())
 }
 
 /// Steps 1–3 of [`curve`]: the conservative crust, capped at degree 2, with
@@ -1159,117 +1100,7 @@ pub fn curve_noisy_on(t: &Triangulation) -> Result<Reconstruction, CurveError> {
 
 #[cfg(test)]
 mod tests {
-    use super::{capped, gap_cut, longer_than_ratio, match_ends, GAP_RATIO};
-    use crate::Edge;
-
-    /// Step 6 by its definition: degrees and neighbours by scans of the edge list.
-    fn brute_gap(pts: &[Point], edges: &[Edge]) -> Vec<Edge> {
-        let nbrs = |x: usize| -> Vec<usize> {
-            edges
-                .iter()
-                .filter_map(|&(a, b)| (a == x).then_some(b).or((b == x).then_some(a)))
-                .collect()
-        };
-        edges
-            .iter()
-            .copied()
-            .filter(|&(p, q)| {
-                if nbrs(p).len() != 2 || nbrs(q).len() != 2 {
-                    return true;
-                }
-                let mut refs = Vec::new();
-                for (x, y) in [(p, q), (q, p)] {
-                    let x1 = nbrs(x).into_iter().find(|&z| z != y).unwrap();
-                    refs.push((x, x1));
-                    if let Some(x2) = nbrs(x1).into_iter().find(|&z| z != x && z != y) {
-                        refs.push((x1, x2));
-                    }
-                }
-                !refs
-                    .iter()
-                    .all(|&(a, b)| longer_than_ratio(pts[p], pts[q], pts[a], pts[b], GAP_RATIO))
-            })
-            .collect()
-    }
-
-    #[test]
-    fn the_gap_of_an_almost_closed_arc_is_cut_and_a_circle_is_kept() {
-        // 330° arc, 35 samples (spacing 0.168), gap 0.518 = 3.1 spacings, given closed.
-        let arc: Vec<Point> = (0..35)
-            .map(|i| {
-                let a = f64::from(i) * 330f64.to_radians() / 34.0;
-                Point::new(a.cos(), a.sin())
-            })
-            .collect();
-        let mut cycle: Vec<Edge> = (0..34).map(|i| (i, i + 1)).collect();
-        cycle.push((0, 34));
-        cycle.sort_unstable();
-        let open = gap_cut(&arc, cycle.clone());
-        assert_eq!(open.len(), 34);
-        assert!(!open.contains(&(0, 34)));
-        assert_eq!(open, brute_gap(&arc, &cycle));
-        // Through the whole method: the arc stays open.
-        let t = triangulate(&arc, Algorithm::DivideAndConquer).unwrap();
-        assert_eq!(
-            super::curve_edges(&t),
-            (0..34).map(|i| (i, i + 1)).collect::<Vec<_>>()
-        );
-        // A circle with one gap of 1.9 spacings: kept (not more than twice its neighbours).
-        let mut pts: Vec<Point> = (0..40)
-            .map(|i| {
-                let a = f64::from(i) * core::f64::consts::TAU / 40.0;
-                Point::new(a.cos(), a.sin())
-            })
-            .collect();
-        pts[0] = Point::new(
-            (-0.45f64 * core::f64::consts::TAU / 40.0).cos(),
-            (-0.45f64 * core::f64::consts::TAU / 40.0).sin(),
-        );
-        let mut ring: Vec<Edge> = (0..39).map(|i| (i, i + 1)).collect();
-        ring.push((0, 39));
-        ring.sort_unstable();
-        assert_eq!(gap_cut(&pts, ring.clone()), ring);
-    }
-
-    #[test]
-    fn gap_cut_equals_its_definition() {
-        use proptest::prelude::*;
-        let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig::with_cases(256));
-        let cut_some = core::cell::Cell::new(0usize);
-        // Noisy circles with uneven spacing, as cycles and paths (and a few chords dropped).
-        let strategy = (
-            3usize..30,
-            proptest::collection::vec(0.05f64..1.0, 30),
-            0usize..4,
-        );
-        runner
-            .run(&strategy, |(n, gaps, drop)| {
-                let mut a = 0.0;
-                let pts: Vec<Point> = (0..n)
-                    .map(|i| {
-                        a += gaps[i];
-                        Point::new(a.cos(), a.sin())
-                    })
-                    .collect();
-                let mut e: Vec<Edge> = (0..n - 1).map(|i| (i, i + 1)).collect();
-                if drop != 1 {
-                    e.push((0, n - 1));
-                }
-                if drop == 2 && n > 5 {
-                    e.retain(|&(x, _)| x != n / 2);
-                }
-                e.sort_unstable();
-                e.dedup();
-                let fast = gap_cut(&pts, e.clone());
-                if fast.len() < e.len() {
-                    cut_some.set(cut_some.get() + 1);
-                }
-                prop_assert_eq!(fast, brute_gap(&pts, &e));
-                Ok(())
-            })
-            .unwrap();
-        assert!(cut_some.get() > 10, "cuts in {} cases", cut_some.get());
-    }
+    use super::{capped, match_ends};
     use lune_delaunay::{triangulate, Algorithm, Point};
     use lune_workbench::sample::{Noise, NoiseKind, Shape};
 

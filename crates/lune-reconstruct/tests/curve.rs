@@ -575,7 +575,7 @@ fn q(x: f64) -> BigRational {
     lune_oracle::predicates::to_rational(x)
 }
 
-/// Brute-force reimplementation of steps 2–6 in exact rationals, from the
+/// Brute-force reimplementation of steps 2–5 in exact rationals, from the
 /// oracle's conservative crust and the triangulation's Delaunay neighbours
 /// `dn` and triangles `tri` round each vertex (pairs of corners).
 fn oracle_curve(
@@ -723,33 +723,6 @@ fn oracle_curve(
         out.sort_unstable();
         out.dedup();
     }
-    // Step 6, the gap cut: pq (both ends of degree 2) goes when |pq|² > 4 |e|² for every
-    // edge e within two steps of p and of q along the output.
-    let nbrs = |x: usize| -> Vec<usize> {
-        out.iter()
-            .filter_map(|&(a, b)| (a == x).then_some(b).or((b == x).then_some(a)))
-            .collect()
-    };
-    let four = BigRational::from_integer(4.into());
-    let cut: Vec<(usize, usize)> = out
-        .iter()
-        .copied()
-        .filter(|&(p, q)| {
-            if nbrs(p).len() != 2 || nbrs(q).len() != 2 {
-                return false;
-            }
-            let mut refs = Vec::new();
-            for (x, y) in [(p, q), (q, p)] {
-                let x1 = nbrs(x).into_iter().find(|&z| z != y).unwrap();
-                refs.push((x, x1));
-                if let Some(x2) = nbrs(x1).into_iter().find(|&z| z != x && z != y) {
-                    refs.push((x1, x2));
-                }
-            }
-            refs.iter().all(|&(a, b)| d2(p, q) > &four * d2(a, b))
-        })
-        .collect();
-    out.retain(|e| !cut.contains(e));
     out
 }
 
