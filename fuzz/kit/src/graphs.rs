@@ -10,7 +10,8 @@
 //! for edge; NNG ⊆ SIG; the EMST a
 //! spanning tree with the oracle's multiset of squared lengths; the crust
 //! (at most [`CRUST_ORACLE_MAX`] points) between its bounds; the hierarchy
-//! certificate valid. Out-of-domain sets are the `triangulate` target's
+//! certificate valid; all of it on the two-thread triangulation, which has
+//! the one-thread arrays ([`crate::threads`]). Out-of-domain sets are the `triangulate` target's
 //! business and are skipped here.
 
 use crate::bytes::{ulps, Bytes};
@@ -94,9 +95,12 @@ fn edges_of(t: &Triangulation) -> Vec<(u32, u32)> {
 /// Run the property of the module docs on one case.
 pub fn check(case: &GraphsCase) -> Result<(), String> {
     let pts: Vec<Point> = case.points.iter().map(|&p| Point::from(p)).collect();
-    let Ok(t) = triangulate(&pts, Algorithm::DivideAndConquer) else {
+    let Ok(t1) = triangulate(&pts, Algorithm::DivideAndConquer) else {
         return Ok(()); // no power of two fits: the triangulate target checks the error
     };
+    // Every graph below runs on the two-thread triangulation (the same
+    // arrays, a budget of two threads for the graphs and the crust).
+    let t = crate::threads::same_on_two_threads(&pts, &t1)?;
     // The oracles run on the triangulation's points: the input times the
     // exact power of two `triangulate` chose (the identity inside the
     // domain), so that they and lune see the same Voronoi vertices.

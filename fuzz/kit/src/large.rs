@@ -34,7 +34,10 @@
 //!   symbolic perturbation (exact `in_circle_perturbed`, never `On`). Local Delaunay implies
 //!   global (Delaunay's lemma), and the perturbed Delaunay triangulation is unique, so this is
 //!   the O(n⁴) oracle of the `triangulate` target at O(n);
-//! * Bowyer–Watson gives the same edges and triangles (when it is available).
+//! * Bowyer–Watson gives the same edges and triangles (when it is available);
+//! * two threads, at the default windows and at windows from 16 points (so up to hundreds
+//!   of parallel merges): the one-thread arrays ([`crate::threads`]); the graphs below are
+//!   computed on the two-thread triangulation.
 //!
 //! # Property: the graphs (O(n²) definitions, windowed)
 //! Over the distinct points, with exact predicates and the tie conventions of
@@ -324,6 +327,7 @@ pub fn check_points(a: &[[f64; 2]]) -> Result<(), String> {
         Err(e) => return Err(format!("a finite set of {} points refused: {e}", a.len())),
     };
     let checked = check_triangulation(&t, a)?;
+    let t = crate::threads::same_on_two_threads(&pts, &t)?;
     match triangulate(&pts, Algorithm::BowyerWatson) {
         Ok(bw) => {
             if bw.edges() != t.edges() {

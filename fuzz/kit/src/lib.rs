@@ -19,6 +19,10 @@
 //! | `prepare` | [`prepare`] | the preparation path (`InputScale`): scaling by `2^k` changes no predicate, triangulation or method |
 //! | `reconstruct` | [`reconstruct`] | CR, CRWN, `curve`, `curve-noisy`: no refusal of valid input, CR = its definition, output invariants |
 //!
+//! Every target that triangulates also runs the divide and conquer on two
+//! threads, at the default windows and at windows forced down to 16 points,
+//! and requires the one-thread arrays ([`threads`]).
+//!
 //! The library builds on stable: `cargo test` in `fuzz/` replays the
 //! committed corpora through the same properties (`tests/corpus.rs`).
 #![forbid(unsafe_code)]
@@ -33,6 +37,7 @@ pub mod prepare;
 pub mod print;
 pub mod readers;
 pub mod reconstruct;
+pub mod threads;
 pub mod triangulate;
 
 /// Run a target's property on raw bytes by name (`predicates`,

@@ -12,6 +12,8 @@
 //!
 //! # Property
 //! With `P` the set, `Q = P·2^k` (exact), `s = InputScale::for_points(P)`:
+//! * two threads give `triangulate(P)`'s arrays ([`crate::threads`]), and the methods
+//!   below run on that two-thread triangulation;
 //! * `triangulate(P)` has the scale `s`; its points are `P` times `2^s`, bit for bit, and
 //!   map back to `P` bit for bit (`point_to_input`);
 //! * `triangulate(Q)` has the same combinatorics: representatives, edges, triangles (up to
@@ -229,6 +231,7 @@ pub fn check(case: &PrepareCase) -> Result<(), String> {
     }
     let s = InputScale::for_points(&p).map_err(|e| format!("scale of a finite set: {e}"))?;
     let tp = triangulate(&p, Algorithm::DivideAndConquer).map_err(|e| format!("P refused: {e}"))?;
+    let tp = crate::threads::same_on_two_threads(&p, &tp)?;
     let tq = triangulate(&q, Algorithm::DivideAndConquer)
         .map_err(|e| format!("P·2^{k} refused: {e}"))?;
     if tp.scale() != s {

@@ -12,6 +12,8 @@
 //!   points, lune's exact `compare_circumradius` above; [`check_cr`]).
 //! - **Output invariants**: `curve` has degree at most 2; the new points of CRWN and
 //!   `curve-noisy` are finite and every edge joins two of them.
+//! - All of it on the two-thread triangulation, which has the one-thread arrays, at the
+//!   default windows and at windows from 16 points ([`crate::threads`]).
 
 use core::cmp::Ordering;
 
@@ -106,6 +108,8 @@ pub fn check(case: &ReconstructCase) -> Result<(), String> {
         // The triangulation's own refusals are the `triangulate` target's business.
         Err(_) => return Ok(()),
     };
+    // Every reconstruction runs on the two-thread triangulation (the same arrays).
+    let t = crate::threads::same_on_two_threads(&pts, &t)?;
     let rng = lune_graphs::rng(&t);
     for m in lune_methods::methods()
         .iter()

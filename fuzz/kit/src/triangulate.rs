@@ -30,6 +30,8 @@
 //!   and its edges and triangles are identical to divide and conquer's;
 //!   inserting the last point into the triangulation of the others gives the
 //!   same triangulation too.
+//! * Two threads, at the default windows and at windows from 16 points:
+//!   the one-thread arrays ([`crate::threads`]).
 
 use crate::bytes::{circle65, pow2, spread_coordinate, ulps, Bytes, Frame};
 use crate::print::{points_lit, test_fn};
@@ -242,6 +244,7 @@ pub fn check_points(a: &[[f64; 2]]) -> Result<(), String> {
     let t = dc.map_err(|e| format!("divide and conquer failed: {e}"))?;
     t.check().map_err(|e| format!("divide and conquer: {e}"))?;
     verify(&t, a)?;
+    crate::threads::same_on_two_threads(&pts, &t)?;
     // Bowyer–Watson, when available.
     match triangulate(&pts, Algorithm::BowyerWatson) {
         Ok(bw) => {
