@@ -82,13 +82,15 @@ PY
         col[l2]+="$(lune_s 2 "$txt") "
     done
     after=$(uptime | sed 's/.*load average: //; s/,//g' | awk '{print $1}')
-    med() { tr ' ' '\n' <<< "${col[$1]}" | grep -v '^NA$' | grep . | median; }
+    med() { { tr ' ' '\n' <<< "${col[$1]}" | grep -v '^NA$' | grep . || true; } | median; }
     best=NA
     printf '%s\t%s\t%s' "$d" "$(($(stat -c %s "$bin") / 16))" "$RUNS"
     for p in "${peers[@]}"; do
         m=$(med "$p")
         printf '\t%s' "$m"
-        [[ $m != NA ]] && { [[ $best == NA ]] || awk -v a="$m" -v b="$best" 'BEGIN{exit !(a < b)}'; } && best=$m
+        if [[ $m != NA ]] && { [[ $best == NA ]] || awk -v a="$m" -v b="$best" 'BEGIN{exit !(a < b)}'; }; then
+            best=$m
+        fi
     done
     l1=$(med l1) l2=$(med l2)
     awk -v a="$l1" -v b="$l2" -v best="$best" -v lb="$before" -v la="$after" 'BEGIN{
