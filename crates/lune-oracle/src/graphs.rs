@@ -51,7 +51,7 @@ fn decode(v: f64) -> (BigInt, i32) {
 }
 
 /// Scale every coordinate of `coords` by the same power of two into integers.
-fn scale_all(coords: &[f64]) -> Vec<BigInt> {
+pub(crate) fn scale_all(coords: &[f64]) -> Vec<BigInt> {
     let decoded: Vec<(BigInt, i32)> = coords.iter().map(|&v| decode(v)).collect();
     let emin = decoded
         .iter()

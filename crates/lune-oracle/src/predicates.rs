@@ -45,50 +45,22 @@ pub fn to_rational(x: f64) -> BigRational {
     }
 }
 
-/// The form `m · 2^e` of a finite `f64`, `m` an odd integer or zero.
-fn dyadic(x: f64) -> (BigInt, i32) {
-    assert!(x.is_finite(), "dyadic: {x} is not finite");
-    let bits = x.to_bits();
-    let exp = ((bits >> 52) & 0x7ff) as i32;
-    let man = bits & ((1u64 << 52) - 1);
-    let (m, e) = if exp == 0 {
-        (man, -1074)
-    } else {
-        (man | (1u64 << 52), exp - 1075)
-    };
-    // Odd mantissa (zero as 0 · 2^0), so that the exponent is the true one.
-    let (m, e) = if m == 0 {
-        (0, 0)
-    } else {
-        (m >> m.trailing_zeros(), e + m.trailing_zeros() as i32)
-    };
-    let m = BigInt::from(m);
-    (if bits >> 63 == 1 { -m } else { m }, e)
-}
-
 /// A point in exact integers: a point set scaled by one common power of two.
 pub type PointZ = (BigInt, BigInt);
 
-/// A whole point set as integers: every coordinate times `2^k`, with the
-/// smallest `k ≥ 0` that makes them all integers (every finite `f64` is an
-/// integer multiple of `2^-1074`). The scaling is positive and common to all
+/// A whole point set as integers: every coordinate times one power of two
+/// `2^k` that makes them all integers (every finite `f64` is an integer
+/// multiple of `2^-1074`). The scaling is positive and common to all
 /// points, so the signs of [`orient_z`] and [`in_circle_z`] are those of
 /// [`orient_q`] and [`in_circle_q`]; integers need no gcd, which makes the
 /// O(n⁴) oracles fast on sets that mix every binade.
 pub fn points_z(points: &[[f64; 2]]) -> Vec<PointZ> {
-    let d: Vec<[(BigInt, i32); 2]> = points
+    let flat: Vec<f64> = points.iter().flatten().copied().collect();
+    let mut z = crate::graphs::scale_all(&flat).into_iter();
+    points
         .iter()
-        .map(|p| [dyadic(p[0]), dyadic(p[1])])
-        .collect();
-    let k = d
-        .iter()
-        .flatten()
-        .map(|&(_, e)| -e)
-        .max()
-        .unwrap_or(0)
-        .max(0);
-    let int = |(m, e): &(BigInt, i32)| m << (e + k) as usize;
-    d.iter().map(|[x, y]| (int(x), int(y))).collect()
+        .map(|_| (z.next().unwrap_or_default(), z.next().unwrap_or_default()))
+        .collect()
 }
 
 /// [`orient_q`] on integer points.
@@ -468,10 +440,10 @@ mod tests {
                 );
             }
         }
-        assert_eq!(
-            points_z(&[[0.5, 3.0]]),
-            vec![(BigInt::one(), BigInt::from(6))]
-        );
+        let z = points_z(&[[0.5, 3.0], [-0.25, 0.0]]);
+        assert_eq!(&z[0].0 * BigInt::from(6), z[0].1);
+        assert_eq!(&z[1].0 * BigInt::from(-2), z[0].0);
+        assert_eq!(z[1].1, BigInt::zero());
     }
 
     #[test]
