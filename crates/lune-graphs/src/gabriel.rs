@@ -53,15 +53,12 @@ use lune_delaunay::Triangulation;
 /// ```
 pub fn gabriel(t: &Triangulation) -> Graph {
     let sc = Scan::new(t);
-    let mut edges = Vec::new();
-    sc.for_each_edge(|a, b, apex| {
-        if gabriel_edge(
+    let parts = sc.select(|a, b, apex| {
+        gabriel_edge(
             sc.pt(a),
             sc.pt(b),
             apex.into_iter().flatten().map(|c| sc.pt(c)),
-        ) {
-            edges.push((a, b));
-        }
+        )
     });
-    sc.graph(edges)
+    sc.graph(&parts)
 }

@@ -1,5 +1,6 @@
 //! The nearest-neighbour graph, all ties kept.
 
+use crate::engine::par::over_quads;
 use crate::engine::rings::Rings;
 use crate::engine::scan::Scan;
 use crate::Graph;
@@ -40,44 +41,67 @@ use lune_predicates::compare_distance;
 /// ```
 pub fn nng(t: &Triangulation) -> Graph {
     let sc = Scan::new(t);
-    sc.graph(nng_edges(&sc))
+    sc.graph(&nng_edges(&sc))
 }
 
-/// Two passes over the edges: the nearest neighbour of each vertex, then
-/// every edge tied with it (in exact arithmetic).
-pub(crate) fn nng_edges(sc: &Scan<'_>) -> Vec<(u32, u32)> {
-    let mut edges = Vec::new();
-    sc.for_each_edge(|a, b, _| edges.push((a, b)));
-    nng_among(sc, &edges)
-}
+const NONE: u32 = u32::MAX;
 
-/// The NNG edges among `edges`, which must contain every nearest-neighbour
-/// pair (the Delaunay or the Gabriel edges do).
-pub(crate) fn nng_among(sc: &Scan<'_>, edges: &[(u32, u32)]) -> Vec<(u32, u32)> {
-    const NONE: u32 = u32::MAX;
-    let mut best = vec![NONE; sc.n()];
-    let offer = |best: &mut [u32], a: u32, b: u32| {
-        let cur = best[a as usize];
-        if cur == NONE || compare_distance(sc.pt(a), sc.pt(b), sc.pt(cur)) == Ordering::Less {
-            best[a as usize] = b;
-        }
-    };
-    for &(a, b) in edges {
-        offer(&mut best, a, b);
-        offer(&mut best, b, a);
+/// A list of `(a, b)` input-index pairs.
+type Edges = Vec<(u32, u32)>;
+
+/// `b` becomes `a`'s best if `a` has none or `b` is exactly closer.
+#[inline]
+fn offer(sc: &Scan<'_>, best: &mut [u32], a: u32, b: u32) {
+    let cur = best[a as usize];
+    if cur == NONE || compare_distance(sc.pt(a), sc.pt(b), sc.pt(cur)) == Ordering::Less {
+        best[a as usize] = b;
     }
+}
+
+/// The NNG edges, per consecutive range of quads (in range order; on the
+/// triangulation's threads). Two passes: each range's edges with the
+/// nearest neighbour of each vertex among them (per range, then merged:
+/// the exactly nearest of the ranges' bests), then every edge tied with the
+/// best at one of its ends (in exact arithmetic). Which of several tied
+/// nearest neighbours is the best does not change the result (every tie is
+/// kept), so neither does the number of ranges.
+pub(crate) fn nng_edges(sc: &Scan<'_>) -> Vec<Vec<(u32, u32)>> {
+    let n = sc.n();
+    let (parts, mut bests): (Vec<Edges>, Vec<Vec<u32>>) = over_quads(sc.t, |r| {
+        let mut edges = Vec::new();
+        let mut best = vec![NONE; n];
+        sc.for_each_edge_in(r, |a, b, _| {
+            edges.push((a, b));
+            offer(sc, &mut best, a, b);
+            offer(sc, &mut best, b, a);
+        });
+        (edges, best)
+    })
+    .into_iter()
+    .unzip();
+    let mut best = bests.swap_remove(0);
+    for other in &bests {
+        for (v, &b) in other.iter().enumerate() {
+            if b != NONE {
+                offer(sc, &mut best, v as u32, b);
+            }
+        }
+    }
+    drop(bests);
     // `b` is tied with a's best if it is the best, or exactly as close
     // (comparing a point with itself would send the filter to the exact
     // path for nothing).
+    let best = &best;
     let tied = |a: u32, b: u32| {
         let c = best[a as usize];
         c == b || compare_distance(sc.pt(a), sc.pt(b), sc.pt(c)) == Ordering::Equal
     };
-    edges
-        .iter()
-        .copied()
-        .filter(|&(a, b)| tied(a, b) || tied(b, a))
-        .collect()
+    lune_delaunay::parallel_map(parts, |edges| {
+        edges
+            .into_iter()
+            .filter(|&(a, b)| tied(a, b) || tied(b, a))
+            .collect()
+    })
 }
 
 /// All nearest neighbours of `a` (its Delaunay neighbours at the least

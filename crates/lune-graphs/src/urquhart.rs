@@ -37,16 +37,11 @@ use lune_predicates::{lune_side, DiskSide};
 /// ```
 pub fn urquhart(t: &Triangulation) -> Graph {
     let sc = Scan::new(t);
-    let mut edges = Vec::new();
-    sc.for_each_edge(|a, b, apex| {
+    let parts = sc.select(|a, b, apex| {
         let (pa, pb) = (sc.pt(a), sc.pt(b));
-        if apex
-            .into_iter()
+        apex.into_iter()
             .flatten()
             .all(|c| lune_side(pa, pb, sc.pt(c)) != DiskSide::Inside)
-        {
-            edges.push((a, b));
-        }
     });
-    sc.graph(edges)
+    sc.graph(&parts)
 }

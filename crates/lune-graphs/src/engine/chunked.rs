@@ -22,6 +22,7 @@
 //!
 //! The float keys and the exact length order are in [`super::length`].
 
+use super::coherent::Ids;
 use super::length::{certainly_shorter, key, length_order, record, unpack};
 use super::local::gabriel_edge;
 use super::search::DiskSearch;
@@ -51,7 +52,9 @@ pub(crate) type Edges = Vec<(u32, u32)>;
 
 /// The Gabriel edges of a triangulation with their keys and flags.
 pub(crate) struct Scanned {
-    /// `(a, b)` input indices, in scan order (not `a < b`).
+    /// The coherent numbering the edges are in.
+    pub(crate) ids: Ids,
+    /// `(a, b)` LOCAL ids ([`Ids`]), in scan order (not `a < b`).
     pub(crate) edges: Vec<(u32, u32)>,
     /// `fl(|ab|²)` of each edge.
     pub(crate) keys: Vec<f64>,
@@ -193,44 +196,40 @@ fn left_apex(t: &Triangulation, e: EdgeRef) -> u32 {
 /// leave the scan waiting on memory).
 const CHUNK: usize = 256;
 
-/// Below this many quads the scan runs on one thread.
-const PARALLEL_QUADS: usize = 1 << 16;
-
 /// One pass over the Delaunay edges: the Gabriel edges, their keys, and the
 /// [`URQ`] and (per `rng`) [`RNG`] flags.
 ///
 /// On [`Triangulation::threads`] threads when there are at least
-/// [`PARALLEL_QUADS`] quads: the quads cut into that many consecutive
+/// [`super::par::PARALLEL_QUADS`] quads: the quads cut into that many consecutive
 /// ranges, each scanned on its own thread (with its own search state), the
 /// results chained in range order. Every edge's tests read the
 /// triangulation only, so the result is the one-thread scan's, in the same
 /// order.
 pub(crate) fn scan(t: &Triangulation, rng: RngTest) -> Scanned {
-    let threads = t.threads().get();
-    let nq = t.num_quads();
-    if threads < 2 || nq < PARALLEL_QUADS {
-        return scan_quads(t, rng, 0..nq);
+    let ids = Ids::new(t);
+    let mut parts = super::par::over_quads(t, |r| scan_quads(t, &ids, rng, r)).into_iter();
+    let (mut edges, mut keys, mut flags) = parts.next().unwrap_or_default();
+    for (e, k, f) in parts {
+        edges.extend(e);
+        keys.extend(k);
+        flags.extend(f);
     }
-    let ranges: Vec<core::ops::Range<usize>> = (0..threads)
-        .map(|c| c * nq / threads..(c + 1) * nq / threads)
-        .collect();
-    let mut parts = lune_delaunay::parallel_map(ranges, |r| scan_quads(t, rng, r)).into_iter();
-    let mut all = parts.next().unwrap_or(Scanned {
-        edges: Vec::new(),
-        keys: Vec::new(),
-        flags: Vec::new(),
-    });
-    for p in parts {
-        all.edges.extend(p.edges);
-        all.keys.extend(p.keys);
-        all.flags.extend(p.flags);
+    Scanned {
+        ids,
+        edges,
+        keys,
+        flags,
     }
-    all
 }
 
-/// [`scan`] of the edges among the quads `quads`, on this thread.
-fn scan_quads(t: &Triangulation, rng: RngTest, quads: core::ops::Range<usize>) -> Scanned {
-    let pts = t.points();
+/// The Gabriel edges (local ids), keys and flags of one range of quads.
+type Part = (Vec<(u32, u32)>, Vec<f64>, Vec<u8>);
+
+/// [`scan`] of the edges among the quads `quads`, on this thread: the input
+/// indices of a chunk's ends and apexes, their local ids, the points by
+/// local id, then the tests.
+fn scan_quads(t: &Triangulation, ids: &Ids, rng: RngTest, quads: core::ops::Range<usize>) -> Part {
+    let pts = &ids.pts;
     // About 2/3 of the Delaunay edges are Gabriel for uniform points.
     let share = quads.len() as f64 / t.num_quads().max(1) as f64;
     let edges_here = (t.num_edges() as f64 * share) as usize;
@@ -238,23 +237,27 @@ fn scan_quads(t: &Triangulation, rng: RngTest, quads: core::ops::Range<usize>) -
     let mut edges: Vec<(u32, u32)> = Vec::with_capacity(cap);
     let mut keys = Vec::with_capacity(cap);
     let mut flags = Vec::with_capacity(cap);
-    let mut search = (rng == RngTest::Complete).then(|| DiskSearch::new(pts.len()));
+    let mut search = (rng == RngTest::Complete).then(|| DiskSearch::new(t.points().len()));
     let mut quads = t.edge_refs_in(quads);
-    let mut ids: Vec<(EdgeRef, [u32; 4])> = Vec::with_capacity(CHUNK);
+    let mut ids4: Vec<(EdgeRef, [u32; 4])> = Vec::with_capacity(CHUNK);
     let mut geo: Vec<[Point; 4]> = Vec::with_capacity(CHUNK);
-    let pt = |i: u32| pts.get(i as usize).copied().unwrap_or(Point::new(0.0, 0.0));
+    let loc = |i: u32| ids.local.get(i as usize).copied().unwrap_or(NO_APEX);
+    let pt = |l: u32| pts.get(l as usize).copied().unwrap_or(Point::new(0.0, 0.0));
     loop {
-        ids.clear();
-        ids.extend(quads.by_ref().take(CHUNK).map(|e| {
+        ids4.clear();
+        ids4.extend(quads.by_ref().take(CHUNK).map(|e| {
             let (a, b) = (t.org(e).index() as u32, t.dest(e).index() as u32);
             (e, [a, b, left_apex(t, e), left_apex(t, e.sym())])
         }));
-        if ids.is_empty() {
+        if ids4.is_empty() {
             break;
         }
+        for (_, v) in ids4.iter_mut() {
+            *v = v.map(loc);
+        }
         geo.clear();
-        geo.extend(ids.iter().map(|(_, v)| v.map(pt)));
-        for (&(e, v), &[pa, pb, pc, pd]) in ids.iter().zip(&geo) {
+        geo.extend(ids4.iter().map(|(_, v)| v.map(pt)));
+        for (&(e, v), &[pa, pb, pc, pd]) in ids4.iter().zip(&geo) {
             let c = (v[2] != NO_APEX).then_some(pc);
             let d = (v[3] != NO_APEX).then_some(pd);
             if !gabriel_edge(pa, pb, [c, d].into_iter().flatten()) {
@@ -276,7 +279,7 @@ fn scan_quads(t: &Triangulation, rng: RngTest, quads: core::ops::Range<usize>) -
             flags.push(f);
         }
     }
-    Scanned { edges, keys, flags }
+    (edges, keys, flags)
 }
 
 impl Scanned {
@@ -295,13 +298,16 @@ impl Scanned {
     /// first tree edge there or compared with it, and the vertex's forest
     /// node, already read by `find`, holds what the comparison needs. Every
     /// NNG edge is an RNG edge, hence a candidate.
-    pub(crate) fn kruskal(
-        &self,
-        pts: &[Point],
-        candidates: u8,
-        num_vertices: usize,
-        nng: bool,
-    ) -> (Edges, Edges) {
+    ///
+    /// On the local ids: the forest and the points are indexed by local id,
+    /// so the two ends of a (short) candidate are read at nearby addresses;
+    /// exactly equal lengths are taken in the order of the ends' INPUT
+    /// indices, so the tree is the one of Kruskal on input indices. The
+    /// edges are returned in input indices.
+    pub(crate) fn kruskal(&self, candidates: u8, nng: bool) -> (Edges, Edges) {
+        let ids = &self.ids;
+        let pts = &ids.pts[..];
+        let num_vertices = pts.len();
         let rec: Vec<u128> = self
             .edges
             .iter()
@@ -310,7 +316,7 @@ impl Scanned {
             .filter(|(_, &f)| f & candidates != 0)
             .map(|((&(a, b), &k), _)| record(k, a, b))
             .collect();
-        let order = length_order(pts, rec);
+        let order = length_order(pts, rec, |v| ids.global[v as usize]);
         let mut left = num_vertices.saturating_sub(1);
         let mut tree = Vec::with_capacity(left);
         let mut near = Vec::new();
@@ -328,7 +334,7 @@ impl Scanned {
                 core::hint::black_box(touch);
                 for (a, b, _) in chunk.iter().map(|&x| unpack(x)) {
                     if left > 0 && uf.union(a, b) {
-                        tree.push((a, b));
+                        tree.push(ids.to_input((a, b)));
                         left -= 1;
                     }
                 }
@@ -345,13 +351,13 @@ impl Scanned {
             for (a, b, k) in chunk.iter().map(|&x| unpack(x)) {
                 let joined = left > 0 && forest.union(a, b);
                 if joined {
-                    tree.push((a, b));
+                    tree.push(ids.to_input((a, b)));
                     left -= 1;
                 }
                 let tied_a = forest.nearest(pts, a, b, k, joined);
                 let tied_b = forest.nearest(pts, b, a, k, joined);
                 if tied_a || tied_b {
-                    near.push((a, b));
+                    near.push(ids.to_input((a, b)));
                 }
             }
         }
@@ -369,25 +375,30 @@ impl Scanned {
     pub(crate) fn graphs(&self, t: &Triangulation, select: &[Option<u8>]) -> Vec<Graph> {
         let keep = |f: u8, s: Option<u8>| s.is_none_or(|bit| f & bit != 0);
         let any = |f: u8| select.iter().any(|&s| keep(f, s));
-        let mut out: Vec<Vec<(u32, u32)>> = select.iter().map(|_| Vec::new()).collect();
-        sort_by_smaller_end(
-            t.points().len(),
-            self.edges
-                .iter()
-                .zip(&self.flags)
-                .filter(|(_, &f)| any(f))
-                .map(|(&e, &f)| (e, f)),
-            |e, f| {
-                for (o, &s) in out.iter_mut().zip(select) {
-                    if keep(f, s) {
-                        o.push(e);
-                    }
-                }
-            },
-        );
+        let flagged: Vec<Vec<((u32, u32), u8)>> = vec![self
+            .edges
+            .iter()
+            .zip(&self.flags)
+            .filter(|(_, &f)| any(f))
+            .map(|(&e, &f)| (self.ids.to_input(e), f))
+            .collect()];
+        let sorted =
+            super::par::sort_by_smaller_end(t.points().len(), t.threads().get(), &flagged, |&x| {
+                Some(x)
+            });
+        drop(flagged);
         let is_vertex = is_vertex(t);
-        out.into_iter()
-            .map(|edges| Graph::from_sorted(is_vertex.clone(), edges))
+        select
+            .iter()
+            .map(|&s| {
+                let edges = sorted
+                    .iter()
+                    .flatten()
+                    .filter(|&&(_, f)| keep(f, s))
+                    .map(|&(e, _)| e)
+                    .collect();
+                Graph::from_sorted(is_vertex.clone(), edges)
+            })
             .collect()
     }
 }
@@ -399,86 +410,4 @@ pub(crate) fn is_vertex(t: &Triangulation) -> Vec<bool> {
         is_vertex[v.index()] = true;
     }
     is_vertex
-}
-
-/// Input indices fit in 28 bits ([`lune_delaunay::MAX_POINTS`] `< 2²⁸`): the
-/// top four bits of a packed entry carry the flags.
-const INDEX_BITS: u32 = 28;
-const INDEX_MASK: u32 = (1 << INDEX_BITS) - 1;
-
-/// Edges (any orientation, no repeats) with 4-bit flags, handed to `emit`
-/// as `(i < j)` pairs in increasing order: a counting sort on the smaller
-/// end, then a sort of each bucket (a handful of entries) by the larger end.
-/// O(n + E).
-pub(crate) fn sort_by_smaller_end(
-    n: usize,
-    edges: impl Iterator<Item = ((u32, u32), u8)> + Clone,
-    mut emit: impl FnMut((u32, u32), u8),
-) {
-    // end[i] = start of bucket i + 1 after the prefix sums; it becomes the
-    // end of bucket i after the scatter.
-    let mut end = vec![0u32; n];
-    let mut total = 0usize;
-    for ((a, b), _) in edges.clone() {
-        end[a.min(b) as usize] += 1;
-        total += 1;
-    }
-    let mut acc = 0u32;
-    for c in end.iter_mut() {
-        acc += *c;
-        *c = acc - *c;
-    }
-    let mut packed = vec![0u32; total];
-    for ((a, b), f) in edges {
-        let lo = a.min(b) as usize;
-        debug_assert!(
-            a.max(b) <= INDEX_MASK && f < 16,
-            "packing: index < 2^28, 4 flag bits"
-        );
-        packed[end[lo] as usize] = a.max(b) | (u32::from(f) << INDEX_BITS);
-        end[lo] += 1;
-    }
-    let mut start = 0usize;
-    for (lo, &stop) in end.iter().enumerate() {
-        let bucket = &mut packed[start..stop as usize];
-        start = stop as usize;
-        if bucket.len() > 1 {
-            bucket.sort_unstable_by_key(|&x| x & INDEX_MASK);
-        }
-        for &x in bucket.iter() {
-            emit((lo as u32, x & INDEX_MASK), (x >> INDEX_BITS) as u8);
-        }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn sort_by_smaller_end_orders_and_keeps_flags() {
-        let mut got = Vec::new();
-        sort_by_smaller_end(
-            5,
-            [
-                ((4, 0), 1u8),
-                ((1, 3), 2),
-                ((0, 2), 3),
-                ((3, 0), 0),
-                ((2, 1), 9),
-            ]
-            .into_iter(),
-            |e, f| got.push((e, f)),
-        );
-        assert_eq!(
-            got,
-            vec![
-                ((0, 2), 3),
-                ((0, 3), 0),
-                ((0, 4), 1),
-                ((1, 2), 9),
-                ((1, 3), 2)
-            ]
-        );
-    }
 }

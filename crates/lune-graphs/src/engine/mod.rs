@@ -8,26 +8,30 @@
 //!        │
 //!        ├── scan      Scan: every Delaunay edge once, in quad order, with
 //!        │             its two apexes (lnext); points by input index
-//!        ├── chunked   the same pass in chunks of CHUNK edges (indices, then
-//!        │             points, then tests); Gabriel edges with keys and
-//!        │             RNG / URQ flags; Kruskal (+ NNG); one counting sort
+//!        ├── coherent  Ids: LOCAL vertex ids in first-appearance order of the
+//!        │             quads (follows space), points copied in that order
+//!        ├── chunked   the same pass in chunks of CHUNK edges (indices, local
+//!        │             ids, points, tests) on coherent Ids; Gabriel edges
+//!        │             with keys and RNG / URQ flags; Kruskal (+ NNG) on
+//!        │             local ids; one counting sort on input indices
 //!        ├── rings     Rings: ccw neighbour rings + left faces (CSR), LOCAL
 //!        │             vertex ids in a spatially coherent order
 //!        ├── search    DiskSearch: every site inside an open disk, by a
 //!        │             graph search from a site in it (complete)
 //!        ├── length    squared-length keys, certified comparison, exact
 //!        │             length order (radix + exact fix-up of near ties)
-//!        └── local     gabriel_edge: the one Gabriel test of a Delaunay edge
-//!                      on its two apexes
+//!        ├── local     gabriel_edge: the one Gabriel test of a Delaunay edge
+//!        │             on its two apexes
+//!        └── par       scans in consecutive quad ranges, the output sort in
+//!                      consecutive index ranges, on the triangulation's threads
 //! ```
 //!
 //! # Which substrate for which graph
 //! - [`scan::Scan`]: graphs decided per edge from the edge and its two apexes
-//!   alone, built in one pass: Gabriel, NNG (with [`rings`] for its ties),
-//!   Urquhart.
+//!   alone, built in one pass: Gabriel, NNG, Urquhart; and the Delaunay
+//!   graph's edge list.
 //! - [`chunked`]: the graphs that share the Gabriel edges and a length order:
-//!   RNG, EMST, [`crate::proximity_graphs`], and the Delaunay graph's sorted
-//!   edge list (through its counting sort).
+//!   RNG, EMST, [`crate::proximity_graphs`].
 //! - [`rings::Rings`]: graphs that walk round vertices or faces, or search
 //!   beyond an edge's two triangles: the beta-skeletons, the conservative
 //!   crust, the NN-crust, the hierarchy's certificates.
@@ -42,8 +46,10 @@
 //! - Every decision is an exact predicate of `lune-predicates`. A float key
 //!   ([`length::key`]) decides only through [`length::certainly_shorter`],
 //!   whose margin covers its rounding; otherwise the exact predicate is asked.
-//! - [`scan`] and [`chunked`] report INPUT indices (the triangulation's
-//!   vertex ids); [`rings::Rings`] works in LOCAL ids (`0..num_vertices`, the
+//! - [`scan`] reports INPUT indices (the triangulation's vertex ids);
+//!   [`chunked`] works in the LOCAL ids of [`coherent::Ids`] and returns
+//!   input indices (Kruskal's exact ties are broken by input index, so the
+//!   tree does not depend on the numbering); [`rings::Rings`] works in LOCAL ids (`0..num_vertices`, the
 //!   order in which vertices first appear in the quad-edge's edge array) and
 //!   maps back to input indices in [`rings::Rings::graph`] (`global`).
 //! - [`rings::Rings`]: slot `s` of vertex `a` is the directed edge
@@ -58,10 +64,14 @@
 //! - [`scan::Scan`]: no allocation beyond the output; one pass over the
 //!   quads, points read at input indices. The divide and conquer lays the
 //!   quads out in spatially coherent order, so each point is fetched about once.
-//! - Threads: [`chunked`]'s scan runs in consecutive ranges of quads on
+//! - Threads ([`par`]): the scans of [`scan`] (Gabriel, Urquhart, NNG, the
+//!   Delaunay graph) and of [`chunked`], and the first appearances of
+//!   [`coherent::Ids`], run in consecutive ranges of quads on
 //!   [`Triangulation::threads`](lune_delaunay::Triangulation::threads)
 //!   threads, the results chained in range order (the one-thread output);
-//!   Kruskal, the length order and the output sorts run on one thread.
+//!   the output sort by the smaller end runs in consecutive ranges of input
+//!   indices, chained likewise. Kruskal and the length order run on one
+//!   thread. No output depends on the thread count.
 //! - [`chunked`]: the same pass with the loads of a chunk issued together
 //!   (independent loads in flight at once instead of one dependent miss after
 //!   another); `O(E)` for the scan, the radix sorts and the counting sort,
@@ -73,8 +83,10 @@
 //!   degrees; a handful for uniform points and an edge of typical length.
 
 pub(crate) mod chunked;
+pub(crate) mod coherent;
 pub(crate) mod length;
 pub(crate) mod local;
+pub(crate) mod par;
 pub(crate) mod rings;
 pub(crate) mod scan;
 pub(crate) mod search;

@@ -30,13 +30,18 @@ impl<'t> Scan<'t> {
         self.pts.len()
     }
 
-    /// Every undirected edge once: `(a, b, [left apex, right apex])`, where
-    /// the left apex is the third corner of the triangle left of `a → b`
-    /// (`None` for the outer face).
+    /// Every undirected edge among the quads `quads` once, in quad order
+    /// (consecutive ranges chained give the whole pass): `(a, b, [left
+    /// apex, right apex])`, where the left apex is the third corner of the
+    /// triangle left of `a → b` (`None` for the outer face).
     #[inline]
-    pub(crate) fn for_each_edge(&self, mut f: impl FnMut(u32, u32, [Option<u32>; 2])) {
+    pub(crate) fn for_each_edge_in(
+        &self,
+        quads: core::ops::Range<usize>,
+        mut f: impl FnMut(u32, u32, [Option<u32>; 2]),
+    ) {
         let t = self.t;
-        for e in t.edge_refs() {
+        for e in t.edge_refs_in(quads) {
             let (a, b) = (t.org(e).index() as u32, t.dest(e).index() as u32);
             let left = t.left_face(e).map(|_| t.dest(t.lnext(e)).index() as u32);
             let s = t.sym(e);
@@ -45,11 +50,28 @@ impl<'t> Scan<'t> {
         }
     }
 
-    pub(crate) fn graph(&self, edges: Vec<(u32, u32)>) -> Graph {
-        let mut is_vertex = vec![false; self.n()];
-        for v in self.t.vertices() {
-            is_vertex[v.index()] = true;
-        }
-        Graph::from_edges(is_vertex, edges)
+    /// The edges `(a, b)` (scan orientation) for which `keep(a, b, apexes)`
+    /// holds, per consecutive range of quads ([`super::par::over_quads`]:
+    /// on the triangulation's threads), in range order: chained, the
+    /// one-thread pass's list.
+    pub(crate) fn select(
+        &self,
+        keep: impl Fn(u32, u32, [Option<u32>; 2]) -> bool + Sync,
+    ) -> Vec<Vec<(u32, u32)>> {
+        super::par::over_quads(self.t, |r| {
+            let mut edges = Vec::new();
+            self.for_each_edge_in(r, |a, b, apex| {
+                if keep(a, b, apex) {
+                    edges.push((a, b));
+                }
+            });
+            edges
+        })
+    }
+
+    /// The graph of edges without repeats (any orientation), the sort on the
+    /// triangulation's threads.
+    pub(crate) fn graph(&self, parts: &[Vec<(u32, u32)>]) -> Graph {
+        super::par::graph(self.t, parts)
     }
 }
