@@ -2,7 +2,8 @@
 //! `cargo run --release -p lune-benches --example graph_phases -- 1000000`.
 //! (A quick look; the criterion bench `benches/graphs.rs` is the measurement.)
 //! `... -- N rng` (or `emst`, `crust`: the conservative crust, `prox`:
-//! `proximity_graphs`) times one graph five times;
+//! `proximity_graphs`) times one graph five times (`REPS=k`: k times);
+//! `THREADS=k` gives the triangulation a budget of k threads for the graphs;
 //! with `MORTON=1` the input is first sorted along a Morton curve (input
 //! indices then follow space: what scattered indices cost).
 
@@ -46,7 +47,11 @@ fn main() {
         pts.sort_by_key(m);
     }
     let (t0, c0) = (Instant::now(), cpu());
-    let t = triangulate(&pts, Algorithm::DivideAndConquer).expect("triangulates");
+    let mut t = triangulate(&pts, Algorithm::DivideAndConquer).expect("triangulates");
+    let env = |k: &str| std::env::var(k).ok().and_then(|s| s.parse::<usize>().ok());
+    if let Some(k) = env("THREADS").and_then(lune_delaunay::Threads::new) {
+        t.set_threads(k);
+    }
     let (dt, dc) = (t0.elapsed().as_secs_f64(), cpu() - c0);
     println!(
         "triangulate          wall {dt:.3} s ({:.0} ns/pt), cpu {dc:.2} s",
@@ -79,7 +84,7 @@ fn main() {
         _ => None,
     };
     if let Some((name, f)) = repeat {
-        for _ in 0..5 {
+        for _ in 0..env("REPS").unwrap_or(5) {
             time(name, &|| f(&t));
         }
         return;

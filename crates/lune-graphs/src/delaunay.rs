@@ -36,5 +36,5 @@ pub fn delaunay(t: &Triangulation) -> Graph {
             .map(|e| (t.org(e).index() as u32, t.dest(e).index() as u32))
             .collect::<Vec<_>>()
     });
-    crate::engine::par::graph(t, &quads)
+    crate::engine::par::graph(t, &quads.iter().map(Vec::as_slice).collect::<Vec<_>>())
 }

@@ -55,6 +55,6 @@ use lune_predicates::compare_lengths;
 /// ```
 pub fn emst(t: &Triangulation) -> Graph {
     let sc = chunked::scan(t, RngTest::Urquhart);
-    let (tree, _) = sc.kruskal(URQ, false);
-    crate::engine::par::graph(t, &[tree])
+    let (tree, _) = sc.kruskal(t.points(), URQ, t.num_vertices(), false);
+    crate::engine::par::graph(t, &[&tree])
 }

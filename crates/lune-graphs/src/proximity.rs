@@ -58,13 +58,14 @@ pub struct ProximityGraphs {
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn proximity_graphs(t: &Triangulation) -> ProximityGraphs {
+    let pts = t.points();
     let sc = chunked::scan(t, RngTest::Complete);
-    let (tree, near) = sc.kruskal(RNG, true);
+    let (tree, near) = sc.kruskal(pts, RNG, t.num_vertices(), true);
     let mut g = sc.graphs(t, &[None, Some(RNG)]).into_iter();
     let mut next = || g.next().expect("two graphs asked, two built");
     let (gabriel, rng) = (next(), next());
-    let emst = crate::engine::par::graph(t, &[tree]);
-    let nng = crate::engine::par::graph(t, &[near]);
+    let emst = crate::engine::par::graph(t, &[&tree]);
+    let nng = crate::engine::par::graph(t, &[&near]);
     ProximityGraphs {
         nng,
         emst,

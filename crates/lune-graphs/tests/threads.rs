@@ -1,7 +1,7 @@
 //! The graphs of a triangulation are the same whatever its thread budget
-//! (`Triangulation::threads`, which the CLI's `--threads` sets): the scan of
-//! the RNG, EMST and `proximity_graphs` runs in ranges of quads on that many
-//! threads and chains the results in order.
+//! (`Triangulation::threads`, which the CLI's `--threads` sets): the scans
+//! of every graph here run in ranges of quads, and the output sorts in ranges
+//! of input indices, on that many threads, the results chained in order.
 
 use lune_delaunay::{triangulate_with_threads, Algorithm, Point, Threads, Triangulation};
 use lune_graphs::{emst, gabriel, nng, proximity_graphs, rng, urquhart};

@@ -22,7 +22,6 @@
 //!
 //! The float keys and the exact length order are in [`super::length`].
 
-use super::coherent::Ids;
 use super::length::{certainly_shorter, key, length_order, record, unpack};
 use super::local::gabriel_edge;
 use super::search::DiskSearch;
@@ -52,9 +51,7 @@ pub(crate) type Edges = Vec<(u32, u32)>;
 
 /// The Gabriel edges of a triangulation with their keys and flags.
 pub(crate) struct Scanned {
-    /// The coherent numbering the edges are in.
-    pub(crate) ids: Ids,
-    /// `(a, b)` LOCAL ids ([`Ids`]), in scan order (not `a < b`).
+    /// `(a, b)` input indices, in scan order (not `a < b`).
     pub(crate) edges: Vec<(u32, u32)>,
     /// `fl(|ab|²)` of each edge.
     pub(crate) keys: Vec<f64>,
@@ -200,36 +197,29 @@ const CHUNK: usize = 256;
 /// [`URQ`] and (per `rng`) [`RNG`] flags.
 ///
 /// On [`Triangulation::threads`] threads when there are at least
-/// [`super::par::PARALLEL_QUADS`] quads: the quads cut into that many consecutive
+/// [`PARALLEL_QUADS`] quads: the quads cut into that many consecutive
 /// ranges, each scanned on its own thread (with its own search state), the
 /// results chained in range order. Every edge's tests read the
 /// triangulation only, so the result is the one-thread scan's, in the same
 /// order.
 pub(crate) fn scan(t: &Triangulation, rng: RngTest) -> Scanned {
-    let ids = Ids::new(t);
-    let mut parts = super::par::over_quads(t, |r| scan_quads(t, &ids, rng, r)).into_iter();
-    let (mut edges, mut keys, mut flags) = parts.next().unwrap_or_default();
-    for (e, k, f) in parts {
-        edges.extend(e);
-        keys.extend(k);
-        flags.extend(f);
+    let mut parts = super::par::over_quads(t, |r| scan_quads(t, rng, r)).into_iter();
+    let mut all = parts.next().unwrap_or(Scanned {
+        edges: Vec::new(),
+        keys: Vec::new(),
+        flags: Vec::new(),
+    });
+    for p in parts {
+        all.edges.extend(p.edges);
+        all.keys.extend(p.keys);
+        all.flags.extend(p.flags);
     }
-    Scanned {
-        ids,
-        edges,
-        keys,
-        flags,
-    }
+    all
 }
 
-/// The Gabriel edges (local ids), keys and flags of one range of quads.
-type Part = (Vec<(u32, u32)>, Vec<f64>, Vec<u8>);
-
-/// [`scan`] of the edges among the quads `quads`, on this thread: the input
-/// indices of a chunk's ends and apexes, their local ids, the points by
-/// local id, then the tests.
-fn scan_quads(t: &Triangulation, ids: &Ids, rng: RngTest, quads: core::ops::Range<usize>) -> Part {
-    let pts = &ids.pts;
+/// [`scan`] of the edges among the quads `quads`, on this thread.
+fn scan_quads(t: &Triangulation, rng: RngTest, quads: core::ops::Range<usize>) -> Scanned {
+    let pts = t.points();
     // About 2/3 of the Delaunay edges are Gabriel for uniform points.
     let share = quads.len() as f64 / t.num_quads().max(1) as f64;
     let edges_here = (t.num_edges() as f64 * share) as usize;
@@ -237,27 +227,23 @@ fn scan_quads(t: &Triangulation, ids: &Ids, rng: RngTest, quads: core::ops::Rang
     let mut edges: Vec<(u32, u32)> = Vec::with_capacity(cap);
     let mut keys = Vec::with_capacity(cap);
     let mut flags = Vec::with_capacity(cap);
-    let mut search = (rng == RngTest::Complete).then(|| DiskSearch::new(t.points().len()));
+    let mut search = (rng == RngTest::Complete).then(|| DiskSearch::new(pts.len()));
     let mut quads = t.edge_refs_in(quads);
-    let mut ids4: Vec<(EdgeRef, [u32; 4])> = Vec::with_capacity(CHUNK);
+    let mut ids: Vec<(EdgeRef, [u32; 4])> = Vec::with_capacity(CHUNK);
     let mut geo: Vec<[Point; 4]> = Vec::with_capacity(CHUNK);
-    let loc = |i: u32| ids.local.get(i as usize).copied().unwrap_or(NO_APEX);
-    let pt = |l: u32| pts.get(l as usize).copied().unwrap_or(Point::new(0.0, 0.0));
+    let pt = |i: u32| pts.get(i as usize).copied().unwrap_or(Point::new(0.0, 0.0));
     loop {
-        ids4.clear();
-        ids4.extend(quads.by_ref().take(CHUNK).map(|e| {
+        ids.clear();
+        ids.extend(quads.by_ref().take(CHUNK).map(|e| {
             let (a, b) = (t.org(e).index() as u32, t.dest(e).index() as u32);
             (e, [a, b, left_apex(t, e), left_apex(t, e.sym())])
         }));
-        if ids4.is_empty() {
+        if ids.is_empty() {
             break;
         }
-        for (_, v) in ids4.iter_mut() {
-            *v = v.map(loc);
-        }
         geo.clear();
-        geo.extend(ids4.iter().map(|(_, v)| v.map(pt)));
-        for (&(e, v), &[pa, pb, pc, pd]) in ids4.iter().zip(&geo) {
+        geo.extend(ids.iter().map(|(_, v)| v.map(pt)));
+        for (&(e, v), &[pa, pb, pc, pd]) in ids.iter().zip(&geo) {
             let c = (v[2] != NO_APEX).then_some(pc);
             let d = (v[3] != NO_APEX).then_some(pd);
             if !gabriel_edge(pa, pb, [c, d].into_iter().flatten()) {
@@ -279,7 +265,7 @@ fn scan_quads(t: &Triangulation, ids: &Ids, rng: RngTest, quads: core::ops::Rang
             flags.push(f);
         }
     }
-    (edges, keys, flags)
+    Scanned { edges, keys, flags }
 }
 
 impl Scanned {
@@ -298,16 +284,13 @@ impl Scanned {
     /// first tree edge there or compared with it, and the vertex's forest
     /// node, already read by `find`, holds what the comparison needs. Every
     /// NNG edge is an RNG edge, hence a candidate.
-    ///
-    /// On the local ids: the forest and the points are indexed by local id,
-    /// so the two ends of a (short) candidate are read at nearby addresses;
-    /// exactly equal lengths are taken in the order of the ends' INPUT
-    /// indices, so the tree is the one of Kruskal on input indices. The
-    /// edges are returned in input indices.
-    pub(crate) fn kruskal(&self, candidates: u8, nng: bool) -> (Edges, Edges) {
-        let ids = &self.ids;
-        let pts = &ids.pts[..];
-        let num_vertices = pts.len();
+    pub(crate) fn kruskal(
+        &self,
+        pts: &[Point],
+        candidates: u8,
+        num_vertices: usize,
+        nng: bool,
+    ) -> (Edges, Edges) {
         let rec: Vec<u128> = self
             .edges
             .iter()
@@ -316,7 +299,7 @@ impl Scanned {
             .filter(|(_, &f)| f & candidates != 0)
             .map(|((&(a, b), &k), _)| record(k, a, b))
             .collect();
-        let order = length_order(pts, rec, |v| ids.global[v as usize]);
+        let order = length_order(pts, rec);
         let mut left = num_vertices.saturating_sub(1);
         let mut tree = Vec::with_capacity(left);
         let mut near = Vec::new();
@@ -334,7 +317,7 @@ impl Scanned {
                 core::hint::black_box(touch);
                 for (a, b, _) in chunk.iter().map(|&x| unpack(x)) {
                     if left > 0 && uf.union(a, b) {
-                        tree.push(ids.to_input((a, b)));
+                        tree.push((a, b));
                         left -= 1;
                     }
                 }
@@ -351,13 +334,13 @@ impl Scanned {
             for (a, b, k) in chunk.iter().map(|&x| unpack(x)) {
                 let joined = left > 0 && forest.union(a, b);
                 if joined {
-                    tree.push(ids.to_input((a, b)));
+                    tree.push((a, b));
                     left -= 1;
                 }
                 let tied_a = forest.nearest(pts, a, b, k, joined);
                 let tied_b = forest.nearest(pts, b, a, k, joined);
                 if tied_a || tied_b {
-                    near.push(ids.to_input((a, b)));
+                    near.push((a, b));
                 }
             }
         }
@@ -373,32 +356,17 @@ impl Scanned {
     /// The graphs `select` names (`None`: every Gabriel edge; `Some(bit)`:
     /// the edges with that flag), in one counting sort.
     pub(crate) fn graphs(&self, t: &Triangulation, select: &[Option<u8>]) -> Vec<Graph> {
-        let keep = |f: u8, s: Option<u8>| s.is_none_or(|bit| f & bit != 0);
-        let any = |f: u8| select.iter().any(|&s| keep(f, s));
-        let flagged: Vec<Vec<((u32, u32), u8)>> = vec![self
-            .edges
-            .iter()
-            .zip(&self.flags)
-            .filter(|(_, &f)| any(f))
-            .map(|(&e, &f)| (self.ids.to_input(e), f))
-            .collect()];
-        let sorted =
-            super::par::sort_by_smaller_end(t.points().len(), t.threads().get(), &flagged, |&x| {
-                Some(x)
-            });
-        drop(flagged);
+        let sorted = super::par::sort_by_smaller_end(
+            t.points().len(),
+            t.threads().get(),
+            &[&self.edges],
+            &[&self.flags],
+            select,
+        );
         let is_vertex = is_vertex(t);
-        select
-            .iter()
-            .map(|&s| {
-                let edges = sorted
-                    .iter()
-                    .flatten()
-                    .filter(|&&(_, f)| keep(f, s))
-                    .map(|&(e, _)| e)
-                    .collect();
-                Graph::from_sorted(is_vertex.clone(), edges)
-            })
+        sorted
+            .into_iter()
+            .map(|edges| Graph::from_sorted(is_vertex.clone(), edges))
             .collect()
     }
 }

@@ -49,9 +49,7 @@ pub(crate) fn record(k: f64, a: u32, b: u32) -> u128 {
 }
 
 /// The records `rec` (see [`record`]) sorted by the EXACT length of their
-/// edges, ties by `(rank(a), rank(b))` (`pts[v]` is the point of vertex `v`,
-/// `rank` a one-to-one map of the vertex ids: the input index of a local
-/// id, so the order does not depend on the numbering).
+/// edges, ties by `(a, b)`.
 ///
 /// 1. LSD radix sort (11-bit digits, constant digits skipped) by the top 32
 ///    bits of the key's bit pattern (its `prefix`): keys are `≥ +0.0` (sums
@@ -64,11 +62,7 @@ pub(crate) fn record(k: f64, a: u32, b: u32) -> u128 {
 ///    is exactly shorter than every edge after it.
 /// 3. Sort each run of two or more by (exact length, edge): the keys decide
 ///    when certain, [`compare_lengths`] otherwise.
-pub(crate) fn length_order(
-    pts: &[Point],
-    mut rec: Vec<u128>,
-    rank: impl Fn(u32) -> u32,
-) -> Vec<u128> {
+pub(crate) fn length_order(pts: &[Point], mut rec: Vec<u128>) -> Vec<u128> {
     radix_sort_high(&mut rec);
     let prefix = |x: u128| (x >> 96) as u32;
     let edge = |x: u128| ((x >> 32) as u32, x as u32);
@@ -84,8 +78,7 @@ pub(crate) fn length_order(
             let p = |v: u32| pts[v as usize];
             compare_lengths(p(a), p(b), p(c), p(d))
         };
-        let ((a, b), (c, d)) = (edge(*x), edge(*y));
-        by_length.then((rank(a), rank(b)).cmp(&(rank(c), rank(d))))
+        by_length.then(edge(*x).cmp(&edge(*y)))
     };
     let mut start = 0;
     let mut run_max = f64::NEG_INFINITY;
@@ -170,7 +163,7 @@ mod tests {
             .iter()
             .map(|&(a, b)| record(key(pts[a as usize], pts[b as usize]), a, b))
             .collect();
-        length_order(pts, rec, |v| v)
+        length_order(pts, rec)
             .into_iter()
             .map(|x| {
                 let (a, b, _) = unpack(x);

@@ -8,12 +8,9 @@
 //!        │
 //!        ├── scan      Scan: every Delaunay edge once, in quad order, with
 //!        │             its two apexes (lnext); points by input index
-//!        ├── coherent  Ids: LOCAL vertex ids in first-appearance order of the
-//!        │             quads (follows space), points copied in that order
-//!        ├── chunked   the same pass in chunks of CHUNK edges (indices, local
-//!        │             ids, points, tests) on coherent Ids; Gabriel edges
-//!        │             with keys and RNG / URQ flags; Kruskal (+ NNG) on
-//!        │             local ids; one counting sort on input indices
+//!        ├── chunked   the same pass in chunks of CHUNK edges (indices, then
+//!        │             points, then tests); Gabriel edges with keys and
+//!        │             RNG / URQ flags; Kruskal (+ NNG); one counting sort
 //!        ├── rings     Rings: ccw neighbour rings + left faces (CSR), LOCAL
 //!        │             vertex ids in a spatially coherent order
 //!        ├── search    DiskSearch: every site inside an open disk, by a
@@ -46,10 +43,8 @@
 //! - Every decision is an exact predicate of `lune-predicates`. A float key
 //!   ([`length::key`]) decides only through [`length::certainly_shorter`],
 //!   whose margin covers its rounding; otherwise the exact predicate is asked.
-//! - [`scan`] reports INPUT indices (the triangulation's vertex ids);
-//!   [`chunked`] works in the LOCAL ids of [`coherent::Ids`] and returns
-//!   input indices (Kruskal's exact ties are broken by input index, so the
-//!   tree does not depend on the numbering); [`rings::Rings`] works in LOCAL ids (`0..num_vertices`, the
+//! - [`scan`] and [`chunked`] report INPUT indices (the triangulation's
+//!   vertex ids); [`rings::Rings`] works in LOCAL ids (`0..num_vertices`, the
 //!   order in which vertices first appear in the quad-edge's edge array) and
 //!   maps back to input indices in [`rings::Rings::graph`] (`global`).
 //! - [`rings::Rings`]: slot `s` of vertex `a` is the directed edge
@@ -65,13 +60,20 @@
 //!   quads, points read at input indices. The divide and conquer lays the
 //!   quads out in spatially coherent order, so each point is fetched about once.
 //! - Threads ([`par`]): the scans of [`scan`] (Gabriel, Urquhart, NNG, the
-//!   Delaunay graph) and of [`chunked`], and the first appearances of
-//!   [`coherent::Ids`], run in consecutive ranges of quads on
+//!   Delaunay graph) and of [`chunked`] run in consecutive ranges of quads on
 //!   [`Triangulation::threads`](lune_delaunay::Triangulation::threads)
 //!   threads, the results chained in range order (the one-thread output);
 //!   the output sort by the smaller end runs in consecutive ranges of input
 //!   indices, chained likewise. Kruskal and the length order run on one
 //!   thread. No output depends on the thread count.
+//! - Vertex numbering: the scans read points at input indices, in quad
+//!   order (which follows space). Renumbering the vertices in that order
+//!   inside the engine (local ids, points copied, Kruskal on local ids with
+//!   ties by input index) was built and measured (issue 18, cachegrind at
+//!   10^6 uniform points): the local-id look-ups and the second point array
+//!   cost more last-level misses than the coherent reads save (scan
+//!   2.1 M → 4.3 M, Kruskal 1.5 M → 1.6 M), so it is not used; see
+//!   `docs/performance.md`, "Graph engine: coherent ids".
 //! - [`chunked`]: the same pass with the loads of a chunk issued together
 //!   (independent loads in flight at once instead of one dependent miss after
 //!   another); `O(E)` for the scan, the radix sorts and the counting sort,
@@ -83,7 +85,6 @@
 //!   degrees; a handful for uniform points and an edge of typical length.
 
 pub(crate) mod chunked;
-pub(crate) mod coherent;
 pub(crate) mod length;
 pub(crate) mod local;
 pub(crate) mod par;

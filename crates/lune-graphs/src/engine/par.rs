@@ -45,42 +45,59 @@ pub(crate) fn over_quads<R: Send>(
     lune_delaunay::parallel_map(cut(nq, threads), f)
 }
 
-/// Edges (any orientation, no repeats) with 4-bit flags, gathered from the
-/// items of `parts` by `get` (`None`: not an edge to sort), sorted: `(i, j)`
-/// with `i < j`, increasing, with their flags. On `threads` threads: each
-/// takes a consecutive range of smaller ends and reads every item, keeping
-/// those of its range; in a range, a counting sort on the smaller end, then
-/// a sort of each bucket (a handful of entries) by the larger end. The
-/// ranges' outputs, in order, are the sorted sequence whatever `threads`.
-/// O(n + E) work per range (the reads of the items are shared, the scattered
+/// Edges (any orientation, no repeats) with 4-bit flags (`flags[p][i]` of
+/// `edges[p][i]`; no `flags`: all 0), sorted as `(i, j)` with `i < j`,
+/// increasing: one list per entry of `select` (`None`: every edge;
+/// `Some(bit)`: the edges with that flag). On `threads` threads: each takes
+/// a consecutive range of smaller ends and reads every edge, keeping those
+/// of its range; in a range, a counting sort on the smaller end, then a sort
+/// of each bucket (a handful of entries) by the larger end. The ranges'
+/// outputs chained in order are the sorted lists whatever `threads`.
+/// O(n + E) per range (the sequential reads are shared, the scattered
 /// writes split).
-pub(crate) fn sort_by_smaller_end<T: Sync>(
+pub(crate) fn sort_by_smaller_end(
     n: usize,
     threads: usize,
-    parts: &[Vec<T>],
-    get: impl Fn(&T) -> Option<((u32, u32), u8)> + Sync,
-) -> Vec<Vec<((u32, u32), u8)>> {
-    let total: usize = parts.iter().map(Vec::len).sum();
+    edges: &[&[(u32, u32)]],
+    flags: &[&[u8]],
+    select: &[Option<u8>],
+) -> Vec<Vec<(u32, u32)>> {
+    let total: usize = edges.iter().map(|e| e.len()).sum();
     let k = if total < PARALLEL_EDGES { 1 } else { threads };
-    let one = |r: Range<usize>| sort_range(r, parts, &get);
+    let one = |r: Range<usize>| sort_range(r, edges, flags, select);
     if k < 2 {
-        return vec![one(0..n)];
+        return one(0..n);
     }
-    lune_delaunay::parallel_map(cut(n, k), one)
+    let parts = lune_delaunay::parallel_map(cut(n, k), one);
+    (0..select.len())
+        .map(|s| {
+            let mut out = Vec::with_capacity(parts.iter().map(|p| p[s].len()).sum());
+            for p in &parts {
+                out.extend_from_slice(&p[s]);
+            }
+            out
+        })
+        .collect()
 }
 
 /// [`sort_by_smaller_end`] of the edges whose smaller end is in `lo`.
-fn sort_range<T>(
+fn sort_range(
     lo: Range<usize>,
-    parts: &[Vec<T>],
-    get: &impl Fn(&T) -> Option<((u32, u32), u8)>,
-) -> Vec<((u32, u32), u8)> {
+    edges: &[&[(u32, u32)]],
+    flags: &[&[u8]],
+    select: &[Option<u8>],
+) -> Vec<Vec<(u32, u32)>> {
+    let keep = |f: u8, s: Option<u8>| s.is_none_or(|bit| f & bit != 0);
+    let wanted = |f: u8| select.iter().any(|&s| keep(f, s));
     let items = || {
-        parts
-            .iter()
-            .flatten()
-            .filter_map(get)
-            .filter(|&((a, b), _)| lo.contains(&(a.min(b) as usize)))
+        edges.iter().enumerate().flat_map(move |(p, part)| {
+            let fl = flags.get(p).copied();
+            part.iter().enumerate().filter_map(move |(i, &(a, b))| {
+                let f = fl.map_or(0, |fl| fl[i]);
+                let m = a.min(b) as usize;
+                (m >= lo.start && m < lo.end && wanted(f)).then_some(((a, b), f))
+            })
+        })
     };
     // end[i] = start of bucket i after the prefix sums; it becomes the end
     // of bucket i after the scatter.
@@ -106,7 +123,10 @@ fn sort_range<T>(
         packed[end[i] as usize] = a.max(b) | (u32::from(f) << INDEX_BITS);
         end[i] += 1;
     }
-    let mut out = Vec::with_capacity(total);
+    let mut out: Vec<Vec<(u32, u32)>> = select
+        .iter()
+        .map(|&s| Vec::with_capacity(if s.is_none() { total } else { total / 2 }))
+        .collect();
     let mut start = 0usize;
     for (i, &stop) in end.iter().enumerate() {
         let bucket = &mut packed[start..stop as usize];
@@ -115,31 +135,24 @@ fn sort_range<T>(
             bucket.sort_unstable_by_key(|&x| x & INDEX_MASK);
         }
         let a = (base + i) as u32;
-        out.extend(
-            bucket
-                .iter()
-                .map(|&x| ((a, x & INDEX_MASK), (x >> INDEX_BITS) as u8)),
-        );
-    }
-    out
-}
-
-/// The edges of [`sort_by_smaller_end`]'s output, flags dropped, chained.
-pub(crate) fn edges_of(sorted: Vec<Vec<((u32, u32), u8)>>) -> Vec<(u32, u32)> {
-    let mut out = Vec::with_capacity(sorted.iter().map(Vec::len).sum());
-    for part in sorted {
-        out.extend(part.into_iter().map(|(e, _)| e));
+        for &x in bucket.iter() {
+            let f = (x >> INDEX_BITS) as u8;
+            for (o, &s) in out.iter_mut().zip(select) {
+                if keep(f, s) {
+                    o.push((a, x & INDEX_MASK));
+                }
+            }
+        }
     }
     out
 }
 
 /// Edges without repeats (any orientation) as a sorted [`crate::Graph`] of
 /// `t`, the sort on `t`'s threads.
-pub(crate) fn graph(t: &Triangulation, parts: &[Vec<(u32, u32)>]) -> crate::Graph {
-    let sorted = sort_by_smaller_end(t.points().len(), t.threads().get(), parts, |&e| {
-        Some((e, 0))
-    });
-    crate::Graph::from_sorted(crate::engine::chunked::is_vertex(t), edges_of(sorted))
+pub(crate) fn graph(t: &Triangulation, parts: &[&[(u32, u32)]]) -> crate::Graph {
+    let mut sorted = sort_by_smaller_end(t.points().len(), t.threads().get(), parts, &[], &[None]);
+    let edges = sorted.pop().expect("one list asked, one built");
+    crate::Graph::from_sorted(crate::engine::chunked::is_vertex(t), edges)
 }
 
 #[cfg(test)]
@@ -148,28 +161,22 @@ mod tests {
 
     #[test]
     fn sort_by_smaller_end_orders_and_keeps_flags_on_any_cut() {
-        let items = vec![
-            vec![((4u32, 0u32), 1u8), ((1, 3), 2)],
-            vec![((0, 2), 3), ((3, 0), 0), ((2, 1), 9), ((4, 3), 15)],
-        ];
-        let want = vec![
-            ((0, 2), 3),
-            ((0, 3), 0),
-            ((0, 4), 1),
-            ((1, 2), 9),
-            ((1, 3), 2),
-            ((3, 4), 15),
-        ];
+        let e0 = [(4u32, 0u32), (1, 3)];
+        let e1 = [(0, 2), (3, 0), (2, 1), (4, 3)];
+        let (f0, f1) = ([1u8, 2], [3u8, 0, 9, 15]);
+        let all = vec![(0, 2), (0, 3), (0, 4), (1, 2), (1, 3), (3, 4)];
+        let bit1 = vec![(0, 2), (0, 4), (1, 2), (3, 4)];
         for k in 1..=6 {
-            let ranges = cut(5, k);
-            let got: Vec<_> = ranges
-                .into_iter()
-                .flat_map(|r| sort_range(r, &items, &|&x| Some(x)))
-                .collect();
-            assert_eq!(got, want, "{k} ranges");
+            let mut got = vec![Vec::new(), Vec::new()];
+            for r in cut(5, k) {
+                let part = sort_range(r, &[&e0, &e1], &[&f0, &f1], &[None, Some(1)]);
+                for (g, p) in got.iter_mut().zip(part) {
+                    g.extend(p);
+                }
+            }
+            assert_eq!(got, vec![all.clone(), bit1.clone()], "{k} ranges");
         }
-        let dropped: Vec<_> = sort_range(0..5, &items, &|&(e, f)| (f != 9).then_some((e, f)));
-        assert_eq!(dropped.len(), 5);
-        assert!(!dropped.contains(&((1, 2), 9)));
+        let no_flags = sort_range(0..5, &[&e0, &e1], &[], &[None, Some(1)]);
+        assert_eq!(no_flags, vec![all, Vec::new()]);
     }
 }
