@@ -30,11 +30,24 @@ use lune_delaunay::Triangulation;
 /// ```
 pub fn delaunay(t: &Triangulation) -> Graph {
     // One pass over the quads, one counting sort by the smaller end (both
-    // on the triangulation's threads).
-    let quads = crate::engine::par::over_quads(t, |r| {
-        t.edge_refs_in(r)
-            .map(|e| (t.org(e).index() as u32, t.dest(e).index() as u32))
-            .collect::<Vec<_>>()
-    });
-    crate::engine::par::graph(t, &quads.iter().map(Vec::as_slice).collect::<Vec<_>>())
+    // in parallel ranges on the triangulation's threads for large inputs).
+    if crate::engine::par::parallel_sort(t, t.num_edges()) {
+        let quads = crate::engine::par::over_quads(t, |r| {
+            t.edge_refs_in(r)
+                .map(|e| (t.org(e).index() as u32, t.dest(e).index() as u32))
+                .collect::<Vec<_>>()
+        });
+        return crate::engine::par::graph(t, quads);
+    }
+    let quads: Vec<(u32, u32)> = t
+        .edge_refs()
+        .map(|e| (t.org(e).index() as u32, t.dest(e).index() as u32))
+        .collect();
+    let mut edges = Vec::with_capacity(quads.len());
+    crate::engine::chunked::sort_by_smaller_end(
+        t.points().len(),
+        quads.iter().map(|&e| (e, 0)),
+        |e, _| edges.push(e),
+    );
+    Graph::from_sorted(crate::engine::chunked::is_vertex(t), edges)
 }

@@ -56,5 +56,5 @@ use lune_predicates::compare_lengths;
 pub fn emst(t: &Triangulation) -> Graph {
     let sc = chunked::scan(t, RngTest::Urquhart);
     let (tree, _) = sc.kruskal(t.points(), URQ, t.num_vertices(), false);
-    crate::engine::par::graph(t, &[&tree])
+    crate::engine::par::graph(t, vec![tree])
 }

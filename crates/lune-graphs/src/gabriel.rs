@@ -60,5 +60,5 @@ pub fn gabriel(t: &Triangulation) -> Graph {
             apex.into_iter().flatten().map(|c| sc.pt(c)),
         )
     });
-    sc.graph(&parts)
+    sc.graph(parts)
 }

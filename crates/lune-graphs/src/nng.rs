@@ -41,7 +41,7 @@ use lune_predicates::compare_distance;
 /// ```
 pub fn nng(t: &Triangulation) -> Graph {
     let sc = Scan::new(t);
-    sc.graph(&nng_edges(&sc))
+    sc.graph(nng_edges(&sc))
 }
 
 const NONE: u32 = u32::MAX;

@@ -64,8 +64,8 @@ pub fn proximity_graphs(t: &Triangulation) -> ProximityGraphs {
     let mut g = sc.graphs(t, &[None, Some(RNG)]).into_iter();
     let mut next = || g.next().expect("two graphs asked, two built");
     let (gabriel, rng) = (next(), next());
-    let emst = crate::engine::par::graph(t, &[&tree]);
-    let nng = crate::engine::par::graph(t, &[&near]);
+    let emst = crate::engine::par::graph(t, vec![tree]);
+    let nng = crate::engine::par::graph(t, vec![near]);
     ProximityGraphs {
         nng,
         emst,

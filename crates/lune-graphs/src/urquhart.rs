@@ -43,5 +43,5 @@ pub fn urquhart(t: &Triangulation) -> Graph {
             .flatten()
             .all(|c| lune_side(pa, pb, sc.pt(c)) != DiskSide::Inside)
     });
-    sc.graph(&parts)
+    sc.graph(parts)
 }

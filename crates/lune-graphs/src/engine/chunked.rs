@@ -355,17 +355,44 @@ impl Scanned {
 
     /// The graphs `select` names (`None`: every Gabriel edge; `Some(bit)`:
     /// the edges with that flag), in one counting sort.
+    ///
+    /// On [`Triangulation::threads`] threads for large outputs
+    /// ([`super::par::sort_by_smaller_end`]), else in one counting sort here.
     pub(crate) fn graphs(&self, t: &Triangulation, select: &[Option<u8>]) -> Vec<Graph> {
-        let sorted = super::par::sort_by_smaller_end(
+        if super::par::parallel_sort(t, self.edges.len()) {
+            let sorted = super::par::sort_by_smaller_end(
+                t.points().len(),
+                t.threads().get(),
+                &[&self.edges],
+                &[&self.flags],
+                select,
+            );
+            let is_vertex = is_vertex(t);
+            return sorted
+                .into_iter()
+                .map(|edges| Graph::from_sorted(is_vertex.clone(), edges))
+                .collect();
+        }
+        let keep = |f: u8, s: Option<u8>| s.is_none_or(|bit| f & bit != 0);
+        let any = |f: u8| select.iter().any(|&s| keep(f, s));
+        let mut out: Vec<Vec<(u32, u32)>> = select.iter().map(|_| Vec::new()).collect();
+        sort_by_smaller_end(
             t.points().len(),
-            t.threads().get(),
-            &[&self.edges],
-            &[&self.flags],
-            select,
+            self.edges
+                .iter()
+                .zip(&self.flags)
+                .filter(|(_, &f)| any(f))
+                .map(|(&e, &f)| (e, f)),
+            |e, f| {
+                for (o, &s) in out.iter_mut().zip(select) {
+                    if keep(f, s) {
+                        o.push(e);
+                    }
+                }
+            },
         );
         let is_vertex = is_vertex(t);
-        sorted
-            .into_iter()
+        out.into_iter()
             .map(|edges| Graph::from_sorted(is_vertex.clone(), edges))
             .collect()
     }
@@ -378,4 +405,86 @@ pub(crate) fn is_vertex(t: &Triangulation) -> Vec<bool> {
         is_vertex[v.index()] = true;
     }
     is_vertex
+}
+
+/// Input indices fit in 28 bits ([`lune_delaunay::MAX_POINTS`] `< 2²⁸`): the
+/// top four bits of a packed entry carry the flags.
+const INDEX_BITS: u32 = 28;
+const INDEX_MASK: u32 = (1 << INDEX_BITS) - 1;
+
+/// Edges (any orientation, no repeats) with 4-bit flags, handed to `emit`
+/// as `(i < j)` pairs in increasing order: a counting sort on the smaller
+/// end, then a sort of each bucket (a handful of entries) by the larger end.
+/// O(n + E).
+pub(crate) fn sort_by_smaller_end(
+    n: usize,
+    edges: impl Iterator<Item = ((u32, u32), u8)> + Clone,
+    mut emit: impl FnMut((u32, u32), u8),
+) {
+    // end[i] = start of bucket i + 1 after the prefix sums; it becomes the
+    // end of bucket i after the scatter.
+    let mut end = vec![0u32; n];
+    let mut total = 0usize;
+    for ((a, b), _) in edges.clone() {
+        end[a.min(b) as usize] += 1;
+        total += 1;
+    }
+    let mut acc = 0u32;
+    for c in end.iter_mut() {
+        acc += *c;
+        *c = acc - *c;
+    }
+    let mut packed = vec![0u32; total];
+    for ((a, b), f) in edges {
+        let lo = a.min(b) as usize;
+        debug_assert!(
+            a.max(b) <= INDEX_MASK && f < 16,
+            "packing: index < 2^28, 4 flag bits"
+        );
+        packed[end[lo] as usize] = a.max(b) | (u32::from(f) << INDEX_BITS);
+        end[lo] += 1;
+    }
+    let mut start = 0usize;
+    for (lo, &stop) in end.iter().enumerate() {
+        let bucket = &mut packed[start..stop as usize];
+        start = stop as usize;
+        if bucket.len() > 1 {
+            bucket.sort_unstable_by_key(|&x| x & INDEX_MASK);
+        }
+        for &x in bucket.iter() {
+            emit((lo as u32, x & INDEX_MASK), (x >> INDEX_BITS) as u8);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sort_by_smaller_end_orders_and_keeps_flags() {
+        let mut got = Vec::new();
+        sort_by_smaller_end(
+            5,
+            [
+                ((4, 0), 1u8),
+                ((1, 3), 2),
+                ((0, 2), 3),
+                ((3, 0), 0),
+                ((2, 1), 9),
+            ]
+            .into_iter(),
+            |e, f| got.push((e, f)),
+        );
+        assert_eq!(
+            got,
+            vec![
+                ((0, 2), 3),
+                ((0, 3), 0),
+                ((0, 4), 1),
+                ((1, 2), 9),
+                ((1, 3), 2)
+            ]
+        );
+    }
 }

@@ -89,32 +89,22 @@ fn sort_range(
 ) -> Vec<Vec<(u32, u32)>> {
     let keep = |f: u8, s: Option<u8>| s.is_none_or(|bit| f & bit != 0);
     let wanted = |f: u8| select.iter().any(|&s| keep(f, s));
-    let items = || {
-        edges.iter().enumerate().flat_map(move |(p, part)| {
-            let fl = flags.get(p).copied();
-            part.iter().enumerate().filter_map(move |(i, &(a, b))| {
-                let f = fl.map_or(0, |fl| fl[i]);
-                let m = a.min(b) as usize;
-                (m >= lo.start && m < lo.end && wanted(f)).then_some(((a, b), f))
-            })
-        })
-    };
     // end[i] = start of bucket i after the prefix sums; it becomes the end
     // of bucket i after the scatter.
     let base = lo.start;
     let mut end = vec![0u32; lo.len()];
     let mut total = 0usize;
-    for ((a, b), _) in items() {
+    for_each_in(&lo, edges, flags, &wanted, |a, b, _| {
         end[a.min(b) as usize - base] += 1;
         total += 1;
-    }
+    });
     let mut acc = 0u32;
     for c in end.iter_mut() {
         acc += *c;
         *c = acc - *c;
     }
     let mut packed = vec![0u32; total];
-    for ((a, b), f) in items() {
+    for_each_in(&lo, edges, flags, &wanted, |a, b, f| {
         let i = a.min(b) as usize - base;
         debug_assert!(
             a.max(b) <= INDEX_MASK && f < 16,
@@ -122,7 +112,7 @@ fn sort_range(
         );
         packed[end[i] as usize] = a.max(b) | (u32::from(f) << INDEX_BITS);
         end[i] += 1;
-    }
+    });
     let mut out: Vec<Vec<(u32, u32)>> = select
         .iter()
         .map(|&s| Vec::with_capacity(if s.is_none() { total } else { total / 2 }))
@@ -147,12 +137,60 @@ fn sort_range(
     out
 }
 
-/// Edges without repeats (any orientation) as a sorted [`crate::Graph`] of
-/// `t`, the sort on `t`'s threads.
-pub(crate) fn graph(t: &Triangulation, parts: &[&[(u32, u32)]]) -> crate::Graph {
-    let mut sorted = sort_by_smaller_end(t.points().len(), t.threads().get(), parts, &[], &[None]);
+/// Every edge of `edges` (with its flags) whose smaller end is in `lo` and
+/// whose flags are `wanted`, in order: the sort's sequential read (a plain
+/// loop per part; it runs twice).
+#[inline]
+fn for_each_in(
+    lo: &Range<usize>,
+    edges: &[&[(u32, u32)]],
+    flags: &[&[u8]],
+    wanted: &impl Fn(u8) -> bool,
+    mut visit: impl FnMut(u32, u32, u8),
+) {
+    let mut one = |a: u32, b: u32, f: u8| {
+        let m = a.min(b) as usize;
+        if m >= lo.start && m < lo.end && wanted(f) {
+            visit(a, b, f);
+        }
+    };
+    for (p, part) in edges.iter().enumerate() {
+        match flags.get(p) {
+            Some(fl) => part
+                .iter()
+                .zip(fl.iter())
+                .for_each(|(&(a, b), &f)| one(a, b, f)),
+            None => part.iter().for_each(|&(a, b)| one(a, b, 0)),
+        }
+    }
+}
+
+/// Whether the output sort of `edges` edges runs in parallel ranges: with
+/// two threads or more and at least [`PARALLEL_EDGES`] edges. (On one
+/// thread the callers keep their single counting sort: cachegrind counts
+/// fewer instructions there than in [`sort_range`] over the whole range.)
+pub(crate) fn parallel_sort(t: &Triangulation, edges: usize) -> bool {
+    t.threads().get() >= 2 && edges >= PARALLEL_EDGES
+}
+
+/// Edges without repeats (any orientation), in parts, as a sorted
+/// [`crate::Graph`] of `t`: the sort in parallel ranges
+/// ([`parallel_sort`]), else [`crate::Graph::from_edges`]'s.
+pub(crate) fn graph(t: &Triangulation, mut parts: Vec<Vec<(u32, u32)>>) -> crate::Graph {
+    let is_vertex = crate::engine::chunked::is_vertex(t);
+    let total = parts.iter().map(Vec::len).sum();
+    if !parallel_sort(t, total) {
+        let mut all = parts.swap_remove(0);
+        for p in parts {
+            all.extend(p);
+        }
+        return crate::Graph::from_edges(is_vertex, all);
+    }
+    let slices: Vec<&[(u32, u32)]> = parts.iter().map(Vec::as_slice).collect();
+    let mut sorted =
+        sort_by_smaller_end(t.points().len(), t.threads().get(), &slices, &[], &[None]);
     let edges = sorted.pop().expect("one list asked, one built");
-    crate::Graph::from_sorted(crate::engine::chunked::is_vertex(t), edges)
+    crate::Graph::from_sorted(is_vertex, edges)
 }
 
 #[cfg(test)]

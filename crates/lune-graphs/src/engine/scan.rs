@@ -71,7 +71,7 @@ impl<'t> Scan<'t> {
 
     /// The graph of edges without repeats (any orientation), the sort on the
     /// triangulation's threads.
-    pub(crate) fn graph(&self, parts: &[Vec<(u32, u32)>]) -> Graph {
-        super::par::graph(self.t, &parts.iter().map(Vec::as_slice).collect::<Vec<_>>())
+    pub(crate) fn graph(&self, parts: Vec<Vec<(u32, u32)>>) -> Graph {
+        super::par::graph(self.t, parts)
     }
 }

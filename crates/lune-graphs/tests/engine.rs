@@ -1,6 +1,8 @@
-//! The graph engine on coherent ids and in parallel ranges gives exactly the
-//! graphs of the plain definitions on the triangulation, whatever the thread
-//! count: Gabriel, Urquhart and the NNG against a direct pass over the
+//! The graph engine (issue 18: its scans in parallel ranges of quads, its
+//! output sorts in parallel ranges of input indices; and the coherent-id
+//! variant that was measured and dropped, which this test checked too) gives
+//! exactly the graphs of the plain definitions on the triangulation,
+//! whatever the thread count: Gabriel, Urquhart and the NNG against a direct pass over the
 //! Delaunay edges (input indices, public API), the EMST against Kruskal over
 //! every Delaunay edge in exact length order with ties by input indices (the
 //! tree under that strict order is unique), the RNG against the oracle
