@@ -70,11 +70,14 @@ pub(crate) fn nng_edges(sc: &Scan<'_>) -> Vec<Vec<(u32, u32)>> {
     let (parts, mut bests): (Vec<Edges>, Vec<Vec<u32>>) = over_quads(sc.t, |r| {
         let mut edges = Vec::new();
         let mut best = vec![NONE; n];
-        sc.for_each_edge_in(r, |a, b, _| {
-            edges.push((a, b));
+        // The edges first, then the offers (as the one-pass version did:
+        // the quad walk's loads and the points' loads do not queue behind
+        // each other).
+        sc.for_each_edge_in(r, |a, b, _| edges.push((a, b)));
+        for &(a, b) in &edges {
             offer(sc, &mut best, a, b);
             offer(sc, &mut best, b, a);
-        });
+        }
         (edges, best)
     })
     .into_iter()
