@@ -29,7 +29,16 @@ use lune_delaunay::Triangulation;
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn delaunay(t: &Triangulation) -> Graph {
-    // One pass over the quads, one counting sort by the smaller end.
+    // One pass over the quads, one counting sort by the smaller end (both
+    // in parallel ranges on the triangulation's threads for large inputs).
+    if crate::engine::par::parallel_sort(t, t.num_edges()) {
+        let quads = crate::engine::par::over_quads(t, |r| {
+            t.edge_refs_in(r)
+                .map(|e| (t.org(e).index() as u32, t.dest(e).index() as u32))
+                .collect::<Vec<_>>()
+        });
+        return crate::engine::par::graph(t, quads);
+    }
     let quads: Vec<(u32, u32)> = t
         .edge_refs()
         .map(|e| (t.org(e).index() as u32, t.dest(e).index() as u32))

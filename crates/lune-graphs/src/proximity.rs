@@ -64,9 +64,8 @@ pub fn proximity_graphs(t: &Triangulation) -> ProximityGraphs {
     let mut g = sc.graphs(t, &[None, Some(RNG)]).into_iter();
     let mut next = || g.next().expect("two graphs asked, two built");
     let (gabriel, rng) = (next(), next());
-    let is_vertex = chunked::is_vertex(t);
-    let emst = Graph::from_edges(is_vertex.clone(), tree);
-    let nng = Graph::from_edges(is_vertex, near);
+    let emst = crate::engine::par::graph(t, vec![tree]);
+    let nng = crate::engine::par::graph(t, vec![near]);
     ProximityGraphs {
         nng,
         emst,

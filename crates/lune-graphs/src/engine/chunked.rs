@@ -193,9 +193,6 @@ fn left_apex(t: &Triangulation, e: EdgeRef) -> u32 {
 /// leave the scan waiting on memory).
 const CHUNK: usize = 256;
 
-/// Below this many quads the scan runs on one thread.
-const PARALLEL_QUADS: usize = 1 << 16;
-
 /// One pass over the Delaunay edges: the Gabriel edges, their keys, and the
 /// [`URQ`] and (per `rng`) [`RNG`] flags.
 ///
@@ -206,15 +203,7 @@ const PARALLEL_QUADS: usize = 1 << 16;
 /// triangulation only, so the result is the one-thread scan's, in the same
 /// order.
 pub(crate) fn scan(t: &Triangulation, rng: RngTest) -> Scanned {
-    let threads = t.threads().get();
-    let nq = t.num_quads();
-    if threads < 2 || nq < PARALLEL_QUADS {
-        return scan_quads(t, rng, 0..nq);
-    }
-    let ranges: Vec<core::ops::Range<usize>> = (0..threads)
-        .map(|c| c * nq / threads..(c + 1) * nq / threads)
-        .collect();
-    let mut parts = lune_delaunay::parallel_map(ranges, |r| scan_quads(t, rng, r)).into_iter();
+    let mut parts = super::par::over_quads(t, |r| scan_quads(t, rng, r)).into_iter();
     let mut all = parts.next().unwrap_or(Scanned {
         edges: Vec::new(),
         keys: Vec::new(),
@@ -366,7 +355,24 @@ impl Scanned {
 
     /// The graphs `select` names (`None`: every Gabriel edge; `Some(bit)`:
     /// the edges with that flag), in one counting sort.
+    ///
+    /// On [`Triangulation::threads`] threads for large outputs
+    /// ([`super::par::sort_by_smaller_end`]), else in one counting sort here.
     pub(crate) fn graphs(&self, t: &Triangulation, select: &[Option<u8>]) -> Vec<Graph> {
+        if super::par::parallel_sort(t, self.edges.len()) {
+            let sorted = super::par::sort_by_smaller_end(
+                t.points().len(),
+                t.threads().get(),
+                &[&self.edges],
+                &[&self.flags],
+                select,
+            );
+            let is_vertex = is_vertex(t);
+            return sorted
+                .into_iter()
+                .map(|edges| Graph::from_sorted(is_vertex.clone(), edges))
+                .collect();
+        }
         let keep = |f: u8, s: Option<u8>| s.is_none_or(|bit| f & bit != 0);
         let any = |f: u8| select.iter().any(|&s| keep(f, s));
         let mut out: Vec<Vec<(u32, u32)>> = select.iter().map(|_| Vec::new()).collect();

@@ -17,17 +17,18 @@
 //!        │             graph search from a site in it (complete)
 //!        ├── length    squared-length keys, certified comparison, exact
 //!        │             length order (radix + exact fix-up of near ties)
-//!        └── local     gabriel_edge: the one Gabriel test of a Delaunay edge
-//!                      on its two apexes
+//!        ├── local     gabriel_edge: the one Gabriel test of a Delaunay edge
+//!        │             on its two apexes
+//!        └── par       scans in consecutive quad ranges, the output sort in
+//!                      consecutive index ranges, on the triangulation's threads
 //! ```
 //!
 //! # Which substrate for which graph
 //! - [`scan::Scan`]: graphs decided per edge from the edge and its two apexes
-//!   alone, built in one pass: Gabriel, NNG (with [`rings`] for its ties),
-//!   Urquhart.
+//!   alone, built in one pass: Gabriel, NNG, Urquhart; and the Delaunay
+//!   graph's edge list.
 //! - [`chunked`]: the graphs that share the Gabriel edges and a length order:
-//!   RNG, EMST, [`crate::proximity_graphs`], and the Delaunay graph's sorted
-//!   edge list (through its counting sort).
+//!   RNG, EMST, [`crate::proximity_graphs`].
 //! - [`rings::Rings`]: graphs that walk round vertices or faces, or search
 //!   beyond an edge's two triangles: the beta-skeletons, the conservative
 //!   crust, the NN-crust, the hierarchy's certificates.
@@ -58,10 +59,21 @@
 //! - [`scan::Scan`]: no allocation beyond the output; one pass over the
 //!   quads, points read at input indices. The divide and conquer lays the
 //!   quads out in spatially coherent order, so each point is fetched about once.
-//! - Threads: [`chunked`]'s scan runs in consecutive ranges of quads on
+//! - Threads ([`par`]): the scans of [`scan`] (Gabriel, Urquhart, NNG, the
+//!   Delaunay graph) and of [`chunked`] run in consecutive ranges of quads on
 //!   [`Triangulation::threads`](lune_delaunay::Triangulation::threads)
 //!   threads, the results chained in range order (the one-thread output);
-//!   Kruskal, the length order and the output sorts run on one thread.
+//!   the output sort by the smaller end runs in consecutive ranges of input
+//!   indices, chained likewise. Kruskal and the length order run on one
+//!   thread. No output depends on the thread count.
+//! - Vertex numbering: the scans read points at input indices, in quad
+//!   order (which follows space). Renumbering the vertices in that order
+//!   inside the engine (local ids, points copied, Kruskal on local ids with
+//!   ties by input index) was built and measured (issue 18, cachegrind at
+//!   10^6 uniform points): the local-id look-ups and the second point array
+//!   cost more last-level misses than the coherent reads save (scan
+//!   2.1 M → 4.3 M, Kruskal 1.5 M → 1.6 M), so it is not used; see
+//!   `docs/performance.md`, "Graph engine: coherent ids".
 //! - [`chunked`]: the same pass with the loads of a chunk issued together
 //!   (independent loads in flight at once instead of one dependent miss after
 //!   another); `O(E)` for the scan, the radix sorts and the counting sort,
@@ -75,6 +87,7 @@
 pub(crate) mod chunked;
 pub(crate) mod length;
 pub(crate) mod local;
+pub(crate) mod par;
 pub(crate) mod rings;
 pub(crate) mod scan;
 pub(crate) mod search;
