@@ -49,5 +49,5 @@ pub fn delaunay(t: &Triangulation) -> Graph {
         quads.iter().map(|&e| (e, 0)),
         |e, _| edges.push(e),
     );
-    Graph::from_sorted(crate::engine::chunked::is_vertex(t), edges)
+    Graph::from_sorted(crate::engine::par::is_vertex(t), edges)
 }

@@ -14,7 +14,7 @@
 //! Costs: O(n³) for the skeletons, O(n²) for the NNG and the MST; meant for
 //! n up to a few hundred.
 
-use crate::predicates::compare_sqrt_sum;
+use crate::predicates::{compare_sqrt_sum, decode, scale_all};
 use core::cmp::Ordering;
 use num_bigint::BigInt;
 use num_traits::{Signed, Zero};
@@ -30,39 +30,6 @@ pub struct ExactPoints {
     pub index: Vec<usize>,
     /// Scaled integer coordinates of each distinct point.
     pub xy: Vec<(BigInt, BigInt)>,
-}
-
-/// Mantissa and binary exponent of a finite `f64`: `v = m * 2^e`.
-fn decode(v: f64) -> (BigInt, i32) {
-    assert!(v.is_finite(), "oracle input must be finite");
-    if v == 0.0 {
-        return (BigInt::zero(), 0);
-    }
-    let bits = v.to_bits();
-    let sign = if bits >> 63 == 1 { -1 } else { 1 };
-    let exp = ((bits >> 52) & 0x7ff) as i32;
-    let frac = bits & ((1u64 << 52) - 1);
-    let (m, e) = if exp == 0 {
-        (frac, -1074)
-    } else {
-        (frac | (1u64 << 52), exp - 1075)
-    };
-    (BigInt::from(m) * sign, e)
-}
-
-/// Scale every coordinate of `coords` by the same power of two into integers.
-pub(crate) fn scale_all(coords: &[f64]) -> Vec<BigInt> {
-    let decoded: Vec<(BigInt, i32)> = coords.iter().map(|&v| decode(v)).collect();
-    let emin = decoded
-        .iter()
-        .filter(|(m, _)| !m.is_zero())
-        .map(|&(_, e)| e)
-        .min()
-        .unwrap_or(0);
-    decoded
-        .into_iter()
-        .map(|(m, e)| m << ((e - emin) as usize))
-        .collect()
 }
 
 impl ExactPoints {

@@ -45,6 +45,39 @@ pub fn to_rational(x: f64) -> BigRational {
     }
 }
 
+/// Mantissa and binary exponent of a finite `f64`: `v = m * 2^e`.
+pub(crate) fn decode(v: f64) -> (BigInt, i32) {
+    assert!(v.is_finite(), "oracle input must be finite");
+    if v == 0.0 {
+        return (BigInt::zero(), 0);
+    }
+    let bits = v.to_bits();
+    let sign = if bits >> 63 == 1 { -1 } else { 1 };
+    let exp = ((bits >> 52) & 0x7ff) as i32;
+    let frac = bits & ((1u64 << 52) - 1);
+    let (m, e) = if exp == 0 {
+        (frac, -1074)
+    } else {
+        (frac | (1u64 << 52), exp - 1075)
+    };
+    (BigInt::from(m) * sign, e)
+}
+
+/// Scale every coordinate of `coords` by the same power of two into integers.
+pub(crate) fn scale_all(coords: &[f64]) -> Vec<BigInt> {
+    let decoded: Vec<(BigInt, i32)> = coords.iter().map(|&v| decode(v)).collect();
+    let emin = decoded
+        .iter()
+        .filter(|(m, _)| !m.is_zero())
+        .map(|&(_, e)| e)
+        .min()
+        .unwrap_or(0);
+    decoded
+        .into_iter()
+        .map(|(m, e)| m << ((e - emin) as usize))
+        .collect()
+}
+
 /// A point in exact integers: a point set scaled by one common power of two.
 pub type PointZ = (BigInt, BigInt);
 
@@ -56,7 +89,7 @@ pub type PointZ = (BigInt, BigInt);
 /// O(n⁴) oracles fast on sets that mix every binade.
 pub fn points_z(points: &[[f64; 2]]) -> Vec<PointZ> {
     let flat: Vec<f64> = points.iter().flatten().copied().collect();
-    let mut z = crate::graphs::scale_all(&flat).into_iter();
+    let mut z = scale_all(&flat).into_iter();
     points
         .iter()
         .map(|_| (z.next().unwrap_or_default(), z.next().unwrap_or_default()))

@@ -367,7 +367,7 @@ impl Scanned {
                 &[&self.flags],
                 select,
             );
-            let is_vertex = is_vertex(t);
+            let is_vertex = super::par::is_vertex(t);
             return sorted
                 .into_iter()
                 .map(|edges| Graph::from_sorted(is_vertex.clone(), edges))
@@ -391,20 +391,11 @@ impl Scanned {
                 }
             },
         );
-        let is_vertex = is_vertex(t);
+        let is_vertex = super::par::is_vertex(t);
         out.into_iter()
             .map(|edges| Graph::from_sorted(is_vertex.clone(), edges))
             .collect()
     }
-}
-
-/// Per input index: `true` if it is a vertex (the first occurrence of its point).
-pub(crate) fn is_vertex(t: &Triangulation) -> Vec<bool> {
-    let mut is_vertex = vec![false; t.points().len()];
-    for v in t.vertices() {
-        is_vertex[v.index()] = true;
-    }
-    is_vertex
 }
 
 /// Input indices fit in 28 bits ([`lune_delaunay::MAX_POINTS`] `< 2²⁸`): the

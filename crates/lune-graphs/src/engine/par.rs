@@ -173,11 +173,20 @@ pub(crate) fn parallel_sort(t: &Triangulation, edges: usize) -> bool {
     t.threads().get() >= 2 && edges >= PARALLEL_EDGES
 }
 
+/// Per input index: `true` if it is a vertex (the first occurrence of its point).
+pub(crate) fn is_vertex(t: &Triangulation) -> Vec<bool> {
+    let mut is_vertex = vec![false; t.points().len()];
+    for v in t.vertices() {
+        is_vertex[v.index()] = true;
+    }
+    is_vertex
+}
+
 /// Edges without repeats (any orientation), in parts, as a sorted
 /// [`crate::Graph`] of `t`: the sort in parallel ranges
 /// ([`parallel_sort`]), else [`crate::Graph::from_edges`]'s.
 pub(crate) fn graph(t: &Triangulation, mut parts: Vec<Vec<(u32, u32)>>) -> crate::Graph {
-    let is_vertex = crate::engine::chunked::is_vertex(t);
+    let is_vertex = is_vertex(t);
     let total = parts.iter().map(Vec::len).sum();
     if !parallel_sort(t, total) {
         let mut all = parts.swap_remove(0);
